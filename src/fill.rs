@@ -3,14 +3,78 @@
 use core::fmt;
 
 use crate::kernel::{self, Compute, Table};
-use crate::lane::Lane;
+use crate::lane::{Lane, MAX_LANES};
 
-/// The lane type the fills use: `f32x8` where the target has 256-bit vectors (AVX), else
-/// `f32x4` (on SSE2 the 4-lane kernels measured no slower than two halves of 8).
-#[cfg(target_feature = "avx")]
+/// The native lanes of the build: `f32x16` where the target has 512-bit vectors
+/// (AVX-512F), `f32x8` where it has 256-bit vectors (AVX), else `f32x4`. The grid fills
+/// use them as they are.
+#[cfg(target_feature = "avx512f")]
+pub(crate) type Widest = wide::f32x16;
+#[cfg(all(target_feature = "avx", not(target_feature = "avx512f")))]
 pub(crate) type Widest = wide::f32x8;
 #[cfg(not(target_feature = "avx"))]
 pub(crate) type Widest = wide::f32x4;
+
+/// A dimension, to pick the batch lanes of dimension `N` by type.
+pub(crate) struct Dim<const N: usize>;
+
+/// The lanes the batch fills of a dimension use: `Widest` vectors side by side
+/// ([`Pair`]), so that the hash chains of independent vectors overlap. On one vector the
+/// kernel is latency-bound on x86 (measured with `cargo bench --bench compare`, x86-64-v3:
+/// 3D points 6.7 ns/sample on one `f32x8`, 5.0 on two, 5.3 on four; 2D 2.9, 2.8, 2.2).
+/// Targets without x86 vectors keep one vector (their lanes are arrays, or unmeasured).
+pub(crate) trait BatchLanes {
+    type L: Lane;
+}
+
+#[cfg(any(target_arch = "x86_64", target_arch = "x86"))]
+mod batch_lanes {
+    use super::{BatchLanes, Dim, Widest};
+    use crate::lane::Pair;
+
+    /// 1D and 2D: four vectors with AVX (two with SSE2 or AVX-512).
+    #[cfg(all(target_feature = "avx", not(target_feature = "avx512f")))]
+    type Low = Pair<Pair<Widest>>;
+    #[cfg(not(all(target_feature = "avx", not(target_feature = "avx512f"))))]
+    type Low = Pair<Widest>;
+    /// 3D: four vectors with SSE2 (two with AVX or AVX-512).
+    #[cfg(not(target_feature = "avx"))]
+    type Three = Pair<Pair<Widest>>;
+    #[cfg(target_feature = "avx")]
+    type Three = Pair<Widest>;
+
+    impl BatchLanes for Dim<1> {
+        type L = Low;
+    }
+    impl BatchLanes for Dim<2> {
+        type L = Low;
+    }
+    impl BatchLanes for Dim<3> {
+        type L = Three;
+    }
+    /// 4D (not measured separately): two vectors everywhere.
+    impl BatchLanes for Dim<4> {
+        type L = Pair<Widest>;
+    }
+}
+
+#[cfg(not(any(target_arch = "x86_64", target_arch = "x86")))]
+mod batch_lanes {
+    use super::{BatchLanes, Dim, Widest};
+
+    impl BatchLanes for Dim<1> {
+        type L = Widest;
+    }
+    impl BatchLanes for Dim<2> {
+        type L = Widest;
+    }
+    impl BatchLanes for Dim<3> {
+        type L = Widest;
+    }
+    impl BatchLanes for Dim<4> {
+        type L = Widest;
+    }
+}
 
 /// Where the lattice hash comes from. Both give identical bits; only speed differs.
 ///
@@ -115,7 +179,7 @@ pub(crate) fn fill_points<L: Lane, const N: usize>(
     }
     if i < n {
         let rem = n - i;
-        let mut buf = [[0f32; 8]; N];
+        let mut buf = [[0f32; MAX_LANES]; N];
         for k in 0..N {
             buf[k][..rem].copy_from_slice(&inputs[k][i..]);
         }
@@ -123,7 +187,7 @@ pub(crate) fn fill_points<L: Lane, const N: usize>(
         for k in 0..N {
             p[k] = L::load(&buf[k]);
         }
-        let mut o = [0f32; 8];
+        let mut o = [0f32; MAX_LANES];
         field(p).store(&mut o);
         out[i..].copy_from_slice(&o[..rem]);
     }
@@ -136,15 +200,17 @@ pub(crate) fn fill_noise<const N: usize>(
     hash: HashSource,
     inputs: [&[f32]; N],
     out: &mut [f32],
-) -> Result<(), LengthMismatch> {
+) -> Result<(), LengthMismatch>
+where
+    Dim<N>: BatchLanes,
+{
     check_lengths(function, inputs, out.len())?;
+    type L<const N: usize> = <Dim<N> as BatchLanes>::L;
     match hash {
         HashSource::Compute => {
-            fill_points::<Widest, N>(inputs, out, kernel::noise::<Widest, Compute, N>)
+            fill_points::<L<N>, N>(inputs, out, kernel::noise::<L<N>, Compute, N>)
         }
-        HashSource::Table => {
-            fill_points::<Widest, N>(inputs, out, kernel::noise::<Widest, Table, N>)
-        }
+        HashSource::Table => fill_points::<L<N>, N>(inputs, out, kernel::noise::<L<N>, Table, N>),
     }
     Ok(())
 }

@@ -1,6 +1,8 @@
 //! Fractal sums of octaves: fBm, turbulence and ridged noise, on every path.
 
-use crate::fill::{HashSource, LengthMismatch, Widest, check_lengths, fill_points};
+use crate::fill::{
+    BatchLanes, Dim, HashSource, LengthMismatch, Widest, check_lengths, fill_points,
+};
 use crate::grid::{Grid, GridMismatch, grid_engine};
 use crate::kernel::{self, Compute, Table};
 use crate::lane::Lane;
@@ -209,16 +211,20 @@ fn fill_with<const N: usize>(
     function: &'static str,
     inputs: [&[f32]; N],
     out: &mut [f32],
-) -> Result<(), LengthMismatch> {
+) -> Result<(), LengthMismatch>
+where
+    Dim<N>: BatchLanes,
+{
     check_lengths(function, inputs, out.len())?;
     // The normalization once per call, not once per vector.
     let scale = f.scale(N);
+    type L<const N: usize> = <Dim<N> as BatchLanes>::L;
     match f.hash {
         HashSource::Compute => {
-            fill_points::<Widest, N>(inputs, out, |p| eval::<Widest, Compute, N>(f, scale, p))
+            fill_points::<L<N>, N>(inputs, out, |p| eval::<L<N>, Compute, N>(f, scale, p))
         }
         HashSource::Table => {
-            fill_points::<Widest, N>(inputs, out, |p| eval::<Widest, Table, N>(f, scale, p))
+            fill_points::<L<N>, N>(inputs, out, |p| eval::<L<N>, Table, N>(f, scale, p))
         }
     }
     Ok(())

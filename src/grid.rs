@@ -7,7 +7,7 @@ use core::fmt;
 use crate::fill::{HashSource, Widest};
 use crate::hash::{CELLS, PERIOD, hash2, perm};
 use crate::kernel::{self, Axis, MAX_CORNERS, Table, axis};
-use crate::lane::Lane;
+use crate::lane::{Lane, MAX_LANES};
 
 /// A uniform grid of `N`-dimensional sample points.
 ///
@@ -208,7 +208,7 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
             a.f.store(&mut fx[v..]);
             a.f1.store(&mut f1x[v..]);
             a.s.store(&mut sx[v..]);
-            let mut i = [0f32; 8];
+            let mut i = [0f32; MAX_LANES];
             a.i.store(&mut i);
             for (d, s) in ix[v..].iter_mut().zip(&i[..lanes]) {
                 *d = *s as u32;
@@ -276,7 +276,7 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
                 if dst.len() >= lanes {
                     emit(n, L::load(dst)).store(dst);
                 } else {
-                    let mut tmp = [0f32; 8];
+                    let mut tmp = [0f32; MAX_LANES];
                     tmp[..dst.len()].copy_from_slice(dst);
                     emit(n, L::load(&tmp)).store(&mut tmp);
                     let len = dst.len();

@@ -1,5 +1,6 @@
 //! The private lane abstraction: one kernel, written once, runs on `f32` (the scalar
-//! reference), [`wide::f32x4`] and [`wide::f32x8`].
+//! reference), [`wide::f32x4`], [`wide::f32x8`] and [`wide::f32x16`] (the fills' lanes
+//! where the build has AVX-512).
 //!
 //! Only operations that were measured to give identical bits on every `wide` backend are
 //! used here (see `shared/TOOLING.md`): `floor`, plain `+ - *`, comparisons with `select`,
@@ -8,10 +9,12 @@
 
 use core::ops::{Add, Mul, Sub};
 use wide::bytemuck::cast;
-use wide::{f32x4, f32x8, u32x4, u32x8};
+use wide::{f32x4, f32x8, f32x16, u32x4, u32x8, u32x16};
 
 /// The sign bit of a binary32.
 pub(crate) const SIGN: u32 = 0x8000_0000;
+/// The most lanes any `Lane` type has (the size of scratch buffers for one vector).
+pub(crate) const MAX_LANES: usize = 32;
 
 /// A vector of `f32` lanes (width 1, 4 or 8) and its `u32` companion.
 pub(crate) trait Lane:
@@ -203,52 +206,172 @@ macro_rules! impl_lane {
     };
 }
 
+/// Two vectors of `L` evaluated side by side. The kernel on one vector is a few long
+/// dependency chains (the hash of a 3D corner is three `P` steps of six dependent operations
+/// each); two independent halves let the CPU overlap them. Every operation is `L`'s, lane
+/// by lane, so the bits are `L`'s.
+#[derive(Clone, Copy)]
+pub(crate) struct Pair<L>(L, L);
+
+impl<L: Lane> Add for Pair<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        Pair(self.0 + o.0, self.1 + o.1)
+    }
+}
+
+impl<L: Lane> Sub for Pair<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        Pair(self.0 - o.0, self.1 - o.1)
+    }
+}
+
+impl<L: Lane> Mul for Pair<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        Pair(self.0 * o.0, self.1 * o.1)
+    }
+}
+
+impl<L: Lane> Lane for Pair<L> {
+    type Bits = (L::Bits, L::Bits);
+
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        Pair(L::splat(v), L::splat(v))
+    }
+    #[inline(always)]
+    fn floor(self) -> Self {
+        Pair(self.0.floor(), self.1.floor())
+    }
+    #[inline(always)]
+    fn select_lt(a: Self, b: Self, t: Self, f: Self) -> Self {
+        Pair(
+            L::select_lt(a.0, b.0, t.0, f.0),
+            L::select_lt(a.1, b.1, t.1, f.1),
+        )
+    }
+    #[inline(always)]
+    fn select_le(a: Self, b: Self, t: Self, f: Self) -> Self {
+        Pair(
+            L::select_le(a.0, b.0, t.0, f.0),
+            L::select_le(a.1, b.1, t.1, f.1),
+        )
+    }
+    #[inline(always)]
+    fn select_ge(a: Self, b: Self, t: Self, f: Self) -> Self {
+        Pair(
+            L::select_ge(a.0, b.0, t.0, f.0),
+            L::select_ge(a.1, b.1, t.1, f.1),
+        )
+    }
+    #[inline(always)]
+    fn to_bits(self) -> Self::Bits {
+        (self.0.to_bits(), self.1.to_bits())
+    }
+    #[inline(always)]
+    fn flip(self, sign: Self::Bits) -> Self {
+        Pair(self.0.flip(sign.0), self.1.flip(sign.1))
+    }
+    #[inline(always)]
+    fn bit_to_sign(b: Self::Bits, bit: u32) -> Self::Bits {
+        (L::bit_to_sign(b.0, bit), L::bit_to_sign(b.1, bit))
+    }
+    #[inline(always)]
+    fn field_to_f32(b: Self::Bits, shift: u32, mask: u32) -> Self {
+        Pair(
+            L::field_to_f32(b.0, shift, mask),
+            L::field_to_f32(b.1, shift, mask),
+        )
+    }
+    #[inline(always)]
+    fn gather(self, table: &[u16]) -> Self::Bits {
+        (self.0.gather(table), self.1.gather(table))
+    }
+    const LANES: usize = 2 * L::LANES;
+    #[inline(always)]
+    fn load(s: &[f32]) -> Self {
+        match s.get(L::LANES..Self::LANES) {
+            Some(hi) => Pair(L::load(s), L::load(hi)),
+            None => Self::splat(0.0),
+        }
+    }
+    #[inline(always)]
+    fn store(self, out: &mut [f32]) {
+        if out.len() >= Self::LANES {
+            let (lo, hi) = out.split_at_mut(L::LANES);
+            self.0.store(lo);
+            self.1.store(hi);
+        }
+    }
+    #[inline(always)]
+    fn load_bits(s: &[u32]) -> Self::Bits {
+        match s.get(L::LANES..Self::LANES) {
+            Some(hi) => (L::load_bits(s), L::load_bits(hi)),
+            None => Self::splat(0.0).to_bits(),
+        }
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Pair(self.0.abs(), self.1.abs())
+    }
+}
+
 impl_lane!(f32x4, u32x4, 4);
 impl_lane!(f32x8, u32x8, 8);
+impl_lane!(f32x16, u32x16, 16);
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn check(bits: u32) {
-        let x = f32::from_bits(bits);
-        let want = libm::floorf(x);
-        let got = Lane::floor(x);
-        let same = (want.is_nan() && got.is_nan()) || want.to_bits() == got.to_bits();
-        assert!(
-            same,
-            "floor({x:e} = {bits:08x}) = {got:e}, libm says {want:e}"
-        );
-        let w4 = Lane::floor(f32x4::splat(x)).to_array()[0];
-        let w8 = Lane::floor(f32x8::splat(x)).to_array()[0];
-        assert!(
-            (want.is_nan() && w4.is_nan()) || want.to_bits() == w4.to_bits(),
-            "x4 floor({x:e})"
-        );
-        assert!(
-            (want.is_nan() && w8.is_nan()) || want.to_bits() == w8.to_bits(),
-            "x8 floor({x:e})"
-        );
+    fn same(want: f32, got: f32) -> bool {
+        (want.is_nan() && got.is_nan()) || want.to_bits() == got.to_bits()
     }
 
-    /// The scalar floor agrees with `libm::floorf` (and wide's) on a spread of bit patterns:
-    /// every pattern with a stride, and every float with exponent near the integers.
+    /// Every width's floor against `libm::floorf` on 16 consecutive patterns from `b`.
+    fn check16(b: u32) {
+        let xs: [f32; 16] = core::array::from_fn(|k| f32::from_bits(b.wrapping_add(k as u32)));
+        let want = xs.map(libm::floorf);
+        let x4: [f32; 16] = core::array::from_fn(|k| {
+            Lane::floor(f32x4::new(xs[k / 4 * 4..][..4].try_into().unwrap())).to_array()[k % 4]
+        });
+        let x8: [f32; 16] = core::array::from_fn(|k| {
+            Lane::floor(f32x8::new(xs[k / 8 * 8..][..8].try_into().unwrap())).to_array()[k % 8]
+        });
+        let x16 = Lane::floor(f32x16::new(xs)).to_array();
+        for k in 0..16 {
+            let x = xs[k];
+            let bits = x.to_bits();
+            assert!(same(want[k], Lane::floor(x)), "floor({x:e} = {bits:08x})");
+            assert!(same(want[k], x4[k]), "x4 floor({x:e} = {bits:08x})");
+            assert!(same(want[k], x8[k]), "x8 floor({x:e} = {bits:08x})");
+            assert!(same(want[k], x16[k]), "x16 floor({x:e} = {bits:08x})");
+        }
+    }
+
+    /// Every floor (scalar, and each lane width on this build's backend) agrees with
+    /// `libm::floorf` on a spread of bit patterns: every pattern with a stride, and floats
+    /// with exponent near the integers, densely.
     #[test]
-    fn scalar_floor_matches_libm() {
+    fn floor_matches_libm() {
         let mut b = 0u32;
         loop {
-            check(b);
-            check(b ^ SIGN);
-            match b.checked_add(65_521) {
+            check16(b);
+            check16(b ^ SIGN);
+            match b.checked_add(65_521 * 16) {
                 Some(n) => b = n,
                 None => break,
             }
         }
-        // All of [0.5, 2^24) in the sign-less exponent range 126..=150, sampled densely.
         for e in 126u32..=150 {
-            for m in (0..1u32 << 23).step_by(251) {
-                check((e << 23) | m);
-                check(SIGN | (e << 23) | m);
+            for m in (0..1u32 << 23).step_by(251 * 16) {
+                check16((e << 23) | m);
+                check16(SIGN | (e << 23) | m);
             }
         }
         for x in [
@@ -260,22 +383,30 @@ mod tests {
             -0.5,
             0.999_999_94,
             -0.999_999_94,
+            8_388_607.5,
+            -8_388_607.5,
+            8_388_608.0,
+            -8_388_608.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
         ] {
-            check(x.to_bits());
+            check16(x.to_bits());
         }
     }
 
-    /// All 2^32 patterns; slow in debug, so run on demand: `cargo test --release -- --ignored`.
+    /// All 2^32 patterns, every width; slow in debug, so run on demand:
+    /// `cargo test --release -- --ignored`.
     #[test]
     #[ignore = "exhaustive: run with --release --ignored"]
-    fn scalar_floor_matches_libm_exhaustive() {
-        for b in 0..=u32::MAX {
-            let x = f32::from_bits(b);
-            let (w, g) = (libm::floorf(x), Lane::floor(x));
-            assert!(
-                (w.is_nan() && g.is_nan()) || w.to_bits() == g.to_bits(),
-                "{b:08x}"
-            );
+    fn floor_matches_libm_exhaustive() {
+        let mut b = 0u32;
+        loop {
+            check16(b);
+            match b.checked_add(16) {
+                Some(n) => b = n,
+                None => break,
+            }
         }
     }
 }

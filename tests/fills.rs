@@ -33,7 +33,7 @@ fn batch_fills_match_the_reference_at_every_length() {
     let edges = edge_values();
     for dim in 1..=4 {
         for len in [
-            0usize, 1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 63, 64, 65, 1000, 100_003,
+            0usize, 1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 32, 33, 63, 64, 65, 1000, 100_003,
         ] {
             let coords: Vec<Vec<f32>> = (0..dim)
                 .map(|k| {
@@ -200,7 +200,7 @@ fn grid_fills_match_the_reference() {
         check_grid(&random_grid::<4>(&mut rng, 12), "4D");
     }
     // Widths around the column block and lane widths; edge coordinates.
-    for w in [1usize, 7, 8, 9, 63, 64, 65, 129] {
+    for w in [1usize, 7, 8, 9, 15, 16, 17, 31, 32, 33, 63, 64, 65, 129] {
         check_grid(
             &Grid::new([0.3, -2.0], [1.0 / 16.0, 0.25], [w, 3]),
             "widths",

@@ -98,6 +98,11 @@ fn bench(
     mut f: impl FnMut(&mut [f32]),
 ) -> Row {
     let n = out.len();
+    // COMPARE_FILTER: a substring of the workloads to run; COMPARE_IMPL: of the implementations.
+    let skip = |var: &str, s: &str| std::env::var(var).is_ok_and(|f| !s.contains(f.as_str()));
+    if skip("COMPARE_FILTER", workload) || skip("COMPARE_IMPL", name) {
+        return Row { workload: workload.to_string(), name, api, ns: f64::NAN, checksum: 0.0, stable: true, lattice0: None };
+    }
     // warm-up + calibration
     let t = Instant::now();
     f(out);
@@ -349,7 +354,13 @@ pub fn main() {
         "quick-noise: StaticArch = {}, runtime-detected = {}; mnoise lanes: {}",
         qn_static(),
         qn_detected(),
-        if cfg!(target_feature = "avx") { "f32x8 (AVX)" } else { "f32x4 (SSE2)" }
+        if cfg!(target_feature = "avx512f") {
+            "f32x16 (AVX-512; batches 2 side by side)"
+        } else if cfg!(target_feature = "avx") {
+            "f32x8 (AVX; batches 4 side by side in 1D/2D, 2 in 3D/4D)"
+        } else {
+            "f32x4 (SSE2; batches 4 side by side in 3D, 2 otherwise)"
+        }
     );
     let mut rows: Vec<Row> = Vec::new();
     let l2: &dyn Fn(&[f32]) -> f32 = &lattice0_2d;
@@ -558,6 +569,14 @@ pub fn main() {
             } else {
                 bench(&w, "mnoise", "Fractal::fill2", &mut out, None, &mut log, |o| fr.fill2(xs, ys, o).unwrap())
             });
+            if oct == 1 {
+                for (name, api, h) in [
+                    ("mnoise (compute hash)", "fill2_with(Compute, ..)", mnoise::HashSource::Compute),
+                    ("mnoise (table hash)", "fill2_with(Table, ..)", mnoise::HashSource::Table),
+                ] {
+                    rows.push(bench(&w, name, api, &mut out, None, &mut log, |o| mnoise::fill2_with(h, xs, ys, o).unwrap()));
+                }
+            }
             rows.push(if oct == 1 {
                 bench(&w, "mnoise (scalar loop)", "loop noise2", &mut out, None, &mut log, |o| {
                     for i in 0..o.len() {
@@ -620,6 +639,14 @@ pub fn main() {
             } else {
                 bench(&w, "mnoise", "Fractal::fill3", &mut out, None, &mut log, |o| fr.fill3(xs, ys, zs, o).unwrap())
             });
+            if oct == 1 {
+                for (name, api, h) in [
+                    ("mnoise (compute hash)", "fill3_with(Compute, ..)", mnoise::HashSource::Compute),
+                    ("mnoise (table hash)", "fill3_with(Table, ..)", mnoise::HashSource::Table),
+                ] {
+                    rows.push(bench(&w, name, api, &mut out, None, &mut log, |o| mnoise::fill3_with(h, xs, ys, zs, o).unwrap()));
+                }
+            }
             rows.push(if oct == 1 {
                 bench(&w, "mnoise (scalar loop)", "loop noise3", &mut out, None, &mut log, |o| {
                     for i in 0..o.len() {
@@ -694,13 +721,19 @@ pub fn main() {
         "quick-noise StaticArch = {}, runtime-detected = {}; mnoise lanes = {}",
         qn_static(),
         qn_detected(),
-        if cfg!(target_feature = "avx") { "f32x8 (AVX)" } else { "f32x4 (SSE2)" }
+        if cfg!(target_feature = "avx512f") {
+            "f32x16 (AVX-512; batches 2 side by side)"
+        } else if cfg!(target_feature = "avx") {
+            "f32x8 (AVX; batches 4 side by side in 1D/2D, 2 in 3D/4D)"
+        } else {
+            "f32x4 (SSE2; batches 4 side by side in 3D, 2 otherwise)"
+        }
     );
     println!("best of {RUNS} runs; ratio = peer ns / mnoise ns (>1: mnoise faster)\n");
     println!("| workload | implementation | API | ns/sample | ratio | checksum (run 1) | 9 runs same | max abs at lattice pts |");
     println!("|---|---|---|---:|---:|---:|:-:|---:|");
     let mut base = f64::NAN;
-    for r in &rows {
+    for r in rows.iter().filter(|r| !r.ns.is_nan()) {
         if r.name == "mnoise" {
             base = r.ns;
         }
