@@ -3,7 +3,7 @@
 use crate::fill::{
     BatchLanes, Dim, HashSource, LengthMismatch, Widest, check_lengths, fill_points,
 };
-use crate::grid::{Grid, GridMismatch, grid_engine};
+use crate::grid::{Grid, GridMismatch, GridScratch, grid_engine};
 use crate::kernel::{self, Compute, Table};
 use crate::lane::Lane;
 
@@ -236,7 +236,10 @@ fn fill_grid_with<const N: usize>(
     function: &'static str,
     grid: &Grid<N>,
     out: &mut [f32],
-) -> Result<(), GridMismatch> {
+) -> Result<(), GridMismatch>
+where
+    Dim<N>: GridScratch,
+{
     grid.check(function, out.len())?;
     let kind = f.kind;
     out.fill(0.0);

@@ -4,9 +4,9 @@
 
 use core::fmt;
 
-use crate::fill::{HashSource, Widest};
+use crate::fill::{Dim, HashSource, Widest};
 use crate::hash::{CELLS, PERIOD, hash2, perm};
-use crate::kernel::{self, Axis, MAX_CORNERS, Table, axis};
+use crate::kernel::{self, Axis, MAX_CORNERS, axis, per_corner};
 use crate::lane::{Lane, MAX_LANES};
 
 /// A uniform grid of `N`-dimensional sample points.
@@ -171,11 +171,92 @@ impl CellSource for kernel::Table {
     }
 }
 
-/// Columns per block: the per-column terms of a block are computed once and reused for
-/// every row.
-const BLOCK: usize = 64;
 /// 2D cells per sample: one per corner combination of the axes 2.. (4 in 4D).
 const SLABS: usize = MAX_CORNERS / 4;
+/// Most columns a block has (the per-column arrays' size; a multiple of every lane width).
+const MAX_COLS: usize = 64;
+
+/// The scratch of the grid engine for one dimension: for every corner `c` of a sample's
+/// cell and every axis `k`, one word per column of a block, refreshed when the column's
+/// 2D cell changes. Word `k = 0` is the corner's signed x distance (`±f` or `±(f - 1)`, as
+/// bits); words `k >= 1` are the sign masks of the other axes' distances (bit 31 only).
+/// So a sample's corner value is loads, sign flips and the SPEC's additions, in its order.
+pub(crate) trait GridScratch {
+    /// Columns per block (a multiple of every lane width, at most `MAX_COLS`).
+    const COLS: usize;
+    /// `2^N * N * COLS` words.
+    type Words: AsMut<[u32]>;
+    fn words() -> Self::Words;
+}
+
+/// Scratch arrays on a cache-line boundary, so that no vector load of them is split
+/// across two lines.
+#[repr(C, align(64))]
+pub(crate) struct Aligned<T>(T);
+
+impl<T> core::ops::Deref for Aligned<T> {
+    type Target = T;
+    #[inline(always)]
+    fn deref(&self) -> &T {
+        &self.0
+    }
+}
+
+impl<T> core::ops::DerefMut for Aligned<T> {
+    #[inline(always)]
+    fn deref_mut(&mut self) -> &mut T {
+        &mut self.0
+    }
+}
+
+impl<const K: usize> AsMut<[u32]> for Aligned<[u32; K]> {
+    #[inline(always)]
+    fn as_mut(&mut self) -> &mut [u32] {
+        &mut self.0
+    }
+}
+
+macro_rules! grid_scratch {
+    ($($n:literal: $cols:literal;)*) => {$(
+        impl GridScratch for Dim<$n> {
+            const COLS: usize = $cols;
+            type Words = Aligned<[u32; (1 << $n) * $n * $cols]>;
+            #[inline(always)]
+            fn words() -> Self::Words {
+                Aligned([0; (1 << $n) * $n * $cols])
+            }
+        }
+    )*};
+}
+
+// Stack: 0.5, 2, 6 and 4 KiB of words (4D has 16 corners, so narrower blocks).
+grid_scratch! {
+    1: 64;
+    2: 64;
+    3: 64;
+    4: 16;
+}
+
+/// The value of corner `C` at the vector of columns `v`: the signed x distance from the
+/// scratch, plus the other axes' distances signed by their masks, left to right.
+#[inline(always)]
+fn grid_corner<L: Lane, const N: usize, const C: usize>(
+    words: &[u32],
+    cols: usize,
+    v: usize,
+    ax: &[Axis<L>; N],
+) -> L {
+    if C >= 1 << N {
+        return L::splat(0.0);
+    }
+    let at = |k: usize| L::load_bits(&words[(C * N + k) * cols + v..]);
+    let mut sum = L::from_bits(at(0));
+    for (k, a) in ax.iter().enumerate().skip(1) {
+        let d = if (C >> k) & 1 == 0 { a.f } else { a.f1 };
+        sum = sum + d.flip(at(k));
+    }
+    sum
+}
 
 /// The grid engine. For every sample, `emit(noise, old)` gives the value stored over the
 /// `old` value of `out` (the noise at coordinate `coord(k, t)` on each axis `k`).
@@ -185,20 +266,29 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
     out: &mut [f32],
     coord: impl Fn(usize, usize) -> f32,
     emit: impl Fn(L, L) -> L,
-) {
+) where
+    Dim<N>: GridScratch,
+{
     let w = size[0];
     let rows: usize = size[1..].iter().product();
     if w == 0 || rows == 0 {
         return;
     }
     let lanes = L::LANES;
+    let block = <Dim<N> as GridScratch>::COLS;
+    let mut scratch = <Dim<N> as GridScratch>::words();
+    let words = scratch.as_mut();
     let mut col0 = 0;
     while col0 < w {
-        let cols = BLOCK.min(w - col0);
+        let cols = block.min(w - col0);
         // Per-column terms of this block, on lanes (padding columns compute x = 0).
-        let (mut fx, mut f1x, mut sx, mut ix) =
-            ([0f32; BLOCK], [0f32; BLOCK], [0f32; BLOCK], [0u32; BLOCK]);
-        let mut xs = [0f32; BLOCK];
+        let (mut fx, mut f1x, mut sx, mut ix) = (
+            Aligned([0f32; MAX_COLS]),
+            Aligned([0f32; MAX_COLS]),
+            Aligned([0f32; MAX_COLS]),
+            [0u32; MAX_COLS],
+        );
+        let mut xs = Aligned([0f32; MAX_COLS]);
         for (c, x) in xs.iter_mut().enumerate().take(cols) {
             *x = coord(0, col0 + c);
         }
@@ -215,7 +305,6 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
             }
             v += lanes;
         }
-        let mut ent = [[0u32; BLOCK]; SLABS];
         let mut ent_y = [u32::MAX; SLABS];
         for row in 0..rows {
             // Per-row terms: the scalar axis terms of axes 1.., splat on the lanes.
@@ -235,43 +324,57 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
                 idx[k] = a.i as u32;
             }
             // The y index of the 2D cell of each slab (H3 = H2(x, (y + P(z)) mod 61), ...);
-            // the cell entries of a slab are refreshed only when it moves to another cell.
-            for j in 0..1 << N.saturating_sub(2) {
+            // a slab's scratch words are refreshed only when it moves to another cell.
+            for (j, slab_y) in ent_y.iter_mut().enumerate().take(1 << N.saturating_sub(2)) {
                 let mut acc = 0;
                 for k in (2..N).rev() {
                     acc = perm(idx[k] + ((j >> (k - 2)) & 1) as u32 + acc);
                 }
                 let y = (idx[1] + acc) % PERIOD;
-                if ent_y[j] != y {
-                    ent_y[j] = y;
+                if *slab_y != y {
+                    *slab_y = y;
+                    let mut ent = Aligned([0u32; MAX_COLS]);
                     let mut last_x = u32::MAX;
                     let mut e = 0;
-                    for (d, &x) in ent[j].iter_mut().zip(&ix).take(cols) {
+                    for (d, &x) in ent.iter_mut().zip(&ix).take(cols) {
                         if x != last_x {
                             last_x = x;
                             e = S::entry(x, y);
                         }
                         *d = e;
                     }
+                    // The slab's corners: nibble `c` of the entry is corner `4j + c`.
+                    let mut v = 0;
+                    while v < cols {
+                        let e = L::load_bits(&ent[v..]);
+                        let (f, f1) = (L::load(&fx[v..]), L::load(&f1x[v..]));
+                        for c in 0..4 {
+                            let corner = 4 * j + c;
+                            if corner < 1 << N {
+                                let d = if c & 1 == 0 { f } else { f1 };
+                                let base = corner * N * block + v;
+                                let sign = L::bit_to_sign(e, 4 * c as u32);
+                                L::store_bits(d.flip(sign).to_bits(), &mut words[base..]);
+                                for k in 1..N {
+                                    let sign = L::bit_to_sign(e, (4 * c + k) as u32);
+                                    L::store_bits(sign, &mut words[base + k * block..]);
+                                }
+                            }
+                        }
+                        v += lanes;
+                    }
                 }
             }
             let base = row * w + col0;
             let mut v = 0;
             while v < cols {
-                ax[0] = Axis {
-                    f: L::load(&fx[v..]),
-                    f1: L::load(&f1x[v..]),
-                    s: L::load(&sx[v..]),
-                    i: zero,
-                };
-                let mut h = [zero.to_bits(); MAX_CORNERS];
-                for j in 0..1 << N.saturating_sub(2) {
-                    let e = L::load_bits(&ent[j][v..]);
-                    for c in 0..4 {
-                        h[4 * j + c] = e;
-                    }
+                ax[0].s = L::load(&sx[v..]);
+                let vals = per_corner!(grid_corner::<L, N>(words, block, v, &ax));
+                let mut s = [zero; N];
+                for k in 0..N {
+                    s[k] = ax[k].s;
                 }
-                let n = kernel::blend::<L, Table, N>(&ax, &h);
+                let n = kernel::interpolate::<L, N>(&s, vals);
                 let dst = &mut out[base + v..base + cols];
                 if dst.len() >= lanes {
                     emit(n, L::load(dst)).store(dst);
@@ -296,7 +399,10 @@ pub(crate) fn fill_grid_noise<const N: usize>(
     hash: HashSource,
     grid: &Grid<N>,
     out: &mut [f32],
-) -> Result<(), GridMismatch> {
+) -> Result<(), GridMismatch>
+where
+    Dim<N>: GridScratch,
+{
     grid.check(function, out.len())?;
     let coord = |k, t| grid.coord(k, t);
     let emit = |n, _old| n;

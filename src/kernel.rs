@@ -35,6 +35,7 @@ macro_rules! per_corner {
         ]
     };
 }
+pub(crate) use per_corner;
 
 /// Per-axis terms of one coordinate.
 #[derive(Clone, Copy)]
@@ -225,13 +226,24 @@ pub(crate) fn blend<L: Lane, S: Strategy, const N: usize>(
     ax: &[Axis<L>; N],
     h: &[L::Bits; MAX_CORNERS],
 ) -> L {
-    let mut v = per_corner!(corner::<L, S, N>(ax, h));
-    // Interpolate along x first (pairs of corners differing in bit 0), then y, z, w.
+    let v = per_corner!(corner::<L, S, N>(ax, h));
+    let mut s = [L::splat(0.0); N];
+    for k in 0..N {
+        s[k] = ax[k].s;
+    }
+    interpolate::<L, N>(&s, v)
+}
+
+/// The noise value from the corner values `v` (corner `c` has offset `(c >> k) & 1` on
+/// axis `k`) and the fades `s`: along x first (pairs of corners differing in bit 0), then
+/// y, z, w.
+#[inline(always)]
+pub(crate) fn interpolate<L: Lane, const N: usize>(s: &[L; N], mut v: [L; MAX_CORNERS]) -> L {
     // (Constant trip counts with a guard, so that everything unrolls to straight code.)
-    for (k, a) in ax.iter().enumerate() {
+    for (k, &t) in s.iter().enumerate() {
         for j in 0..MAX_CORNERS / 2 {
             if j < 1 << (N - 1 - k) {
-                v[j] = lerp(a.s, v[2 * j], v[2 * j + 1]);
+                v[j] = lerp(t, v[2 * j], v[2 * j + 1]);
             }
         }
     }

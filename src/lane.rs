@@ -51,6 +51,10 @@ pub(crate) trait Lane:
     fn store(self, out: &mut [f32]);
     /// The first `LANES` values of `s` as bits (callers pass at least that many).
     fn load_bits(s: &[u32]) -> Self::Bits;
+    /// Writes the bits to the first `LANES` elements of `out` (nothing if it is shorter).
+    fn store_bits(b: Self::Bits, out: &mut [u32]);
+    /// The floats with bit patterns `b`.
+    fn from_bits(b: Self::Bits) -> Self;
     /// `|self|`: the sign bit cleared (exact, also for zeros and NaN).
     fn abs(self) -> Self;
 }
@@ -118,6 +122,16 @@ impl Lane for f32 {
     #[inline(always)]
     fn load_bits(s: &[u32]) -> u32 {
         s.first().copied().unwrap_or(0)
+    }
+    #[inline(always)]
+    fn store_bits(b: u32, out: &mut [u32]) {
+        if let Some(o) = out.first_mut() {
+            *o = b;
+        }
+    }
+    #[inline(always)]
+    fn from_bits(b: u32) -> Self {
+        f32::from_bits(b)
     }
     #[inline(always)]
     fn abs(self) -> Self {
@@ -190,6 +204,16 @@ macro_rules! impl_lane {
             #[inline(always)]
             fn load_bits(s: &[u32]) -> $u {
                 s.first_chunk::<$n>().map_or($u::splat(0), |a| $u::new(*a))
+            }
+            #[inline(always)]
+            fn store_bits(b: $u, out: &mut [u32]) {
+                if let Some(o) = out.first_chunk_mut::<$n>() {
+                    *o = b.to_array();
+                }
+            }
+            #[inline(always)]
+            fn from_bits(b: $u) -> Self {
+                cast(b)
             }
             #[inline(always)]
             fn abs(self) -> Self {
@@ -314,6 +338,18 @@ impl<L: Lane> Lane for Pair<L> {
             Some(hi) => (L::load_bits(s), L::load_bits(hi)),
             None => Self::splat(0.0).to_bits(),
         }
+    }
+    #[inline(always)]
+    fn store_bits(b: Self::Bits, out: &mut [u32]) {
+        if out.len() >= Self::LANES {
+            let (lo, hi) = out.split_at_mut(L::LANES);
+            L::store_bits(b.0, lo);
+            L::store_bits(b.1, hi);
+        }
+    }
+    #[inline(always)]
+    fn from_bits(b: Self::Bits) -> Self {
+        Pair(L::from_bits(b.0), L::from_bits(b.1))
     }
     #[inline(always)]
     fn abs(self) -> Self {
