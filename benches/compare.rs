@@ -2,9 +2,12 @@
 //! one run with the same RUSTFLAGS: `cargo bench --bench compare`. Prints a table of
 //! ns/sample with the ratio of each peer to mnoise, the CPU and the RUSTFLAGS.
 //!
-//! A plain best-of-9 timing harness (each run repeats a fill for at least 20 ms), with a
-//! checksum per run so nothing is optimized away and a check that all runs agree. The
-//! peers are x86-64 only (simdnoise and quick-noise do not build elsewhere).
+//! A plain timing harness: per workload, 9 rounds that each run every implementation once
+//! (repeating its fill for at least 20 ms), best round per implementation, so that a slow
+//! phase of a shared machine hits all implementations alike. A checksum per run keeps
+//! anything from being optimized away, and all runs must agree. `COMPARE_FILTER` and
+//! `COMPARE_IMPL` (substrings) select workloads and implementations. The peers are x86-64
+//! only (simdnoise and quick-noise do not build elsewhere).
 
 // The harness calls the peers as their READMEs do; clippy's style lints are not worth
 // rewriting those calls for.

@@ -41,8 +41,10 @@ const CASES: &[&str] = &[
     "4D x8 table",
     "fill3 compute",
     "fill3 table",
-    "grid2 512x512 1/16",
-    "grid3 64^3 1/16",
+    "grid2 512x512 1/16 compute",
+    "grid2 512x512 1/16 table",
+    "grid3 64^3 1/16 compute",
+    "grid3 64^3 1/16 table",
 ];
 
 macro_rules! lanes {
@@ -116,21 +118,29 @@ fn measured(case: &str, p: &Points, out: &mut [f32]) -> usize {
             mnoise::fill3_with(h, &x[..N], &y[..N], &z[..N], &mut out[..N]).unwrap();
             N
         }
-        "512x512 1/16" => {
-            mnoise::fill_grid2(
-                &Grid::new([0.25, -3.5], [1.0 / 16.0; 2], [512, 512]),
-                &mut out[..512 * 512],
-            )
-            .unwrap();
-            512 * 512
-        }
-        _ => {
-            mnoise::fill_grid3(
-                &Grid::new([0.25, -3.5, 7.0], [1.0 / 16.0; 3], [64, 64, 64]),
-                &mut out[..64 * 64 * 64],
-            )
-            .unwrap();
-            64 * 64 * 64
+        grid => {
+            let h = if grid.ends_with("table") {
+                HashSource::Table
+            } else {
+                HashSource::Compute
+            };
+            if grid.starts_with("512x512") {
+                mnoise::fill_grid2_with(
+                    h,
+                    &Grid::new([0.25, -3.5], [1.0 / 16.0; 2], [512, 512]),
+                    &mut out[..512 * 512],
+                )
+                .unwrap();
+                512 * 512
+            } else {
+                mnoise::fill_grid3_with(
+                    h,
+                    &Grid::new([0.25, -3.5, 7.0], [1.0 / 16.0; 3], [64, 64, 64]),
+                    &mut out[..64 * 64 * 64],
+                )
+                .unwrap();
+                64 * 64 * 64
+            }
         }
     }
 }

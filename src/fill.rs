@@ -78,10 +78,12 @@ mod batch_lanes {
 
 /// Where the lattice hash comes from. Both give identical bits; only speed differs.
 ///
-/// The default is the one measured faster for the fills on the build's lanes: `Table` on
-/// 4-lane builds (SSE2: 2D batch fills about 28% faster, 3D even), `Compute` where AVX gives
-/// 8 lanes (2D about 30% and 3D about 14% faster), since a table read costs one scalar load
-/// per lane. Grid fills hash once per cell, so there the choice hardly matters.
+/// The default is the one measured faster for the batch fills on the build's lanes
+/// (`cargo bench --bench compare`, its `compute hash` and `table hash` rows): `Table` on
+/// 4-lane builds (SSE2: 2D about 14% faster, 3D about 4% slower), `Compute` with AVX and
+/// AVX-512 (2D 12 to 25% and 3D 35 to 40% faster), since a table read costs one scalar load
+/// per lane. Grid fills hash once per cell, so there the choice does not matter (equal
+/// instruction counts, `cargo bench --bench instructions`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum HashSource {
     /// Computed in the lanes (`v*v mod 61` in exact `f32` arithmetic); no memory reads.

@@ -87,48 +87,74 @@ fn checksum(out: &[f32]) -> f64 {
     s
 }
 
-/// `f` fills `out`; timed best of RUNS runs, each run repeating `f` `reps` times.
-fn bench(
+/// One implementation of a workload, waiting to be timed with the others ([`flush`]).
+struct Pending<'a> {
+    workload: String,
+    name: &'static str,
+    api: &'static str,
+    lattice: Option<&'a dyn Fn(&[f32]) -> f32>,
+    f: Box<dyn FnMut(&mut [f32]) + 'a>,
+}
+
+/// Queues `f` (which fills its argument) for timing; [`flush`] times the queue.
+fn bench<'a>(
     workload: &str,
     name: &'static str,
     api: &'static str,
-    out: &mut Vec<f32>,
-    lattice: Option<&dyn Fn(&[f32]) -> f32>,
-    log: &mut dyn Write,
-    mut f: impl FnMut(&mut [f32]),
-) -> Row {
-    let n = out.len();
+    _out: &mut Vec<f32>,
+    lattice: Option<&'a dyn Fn(&[f32]) -> f32>,
+    _log: &mut dyn Write,
+    f: impl FnMut(&mut [f32]) + 'a,
+) -> Pending<'a> {
+    Pending { workload: workload.to_string(), name, api, lattice, f: Box::new(f) }
+}
+
+/// Times the queued implementations of one workload round-robin: RUNS rounds, each running
+/// every implementation once (repeating its fill for at least MIN_RUN_NS), best round per
+/// implementation. Interleaving makes a slow phase of a shared machine hit all of them alike,
+/// so the ratios hold even when the absolute numbers drift.
+fn flush(pending: Vec<Pending>, out: &mut [f32], log: &mut dyn Write, rows: &mut Vec<Row>) {
     // COMPARE_FILTER: a substring of the workloads to run; COMPARE_IMPL: of the implementations.
     let skip = |var: &str, s: &str| std::env::var(var).is_ok_and(|f| !s.contains(f.as_str()));
-    if skip("COMPARE_FILTER", workload) || skip("COMPARE_IMPL", name) {
-        return Row { workload: workload.to_string(), name, api, ns: f64::NAN, checksum: 0.0, stable: true, lattice0: None };
-    }
+    let mut queue: Vec<Pending> = pending.into_iter().filter(|p| !(skip("COMPARE_FILTER", &p.workload) || skip("COMPARE_IMPL", p.name))).collect();
+    let n = out.len();
     // warm-up + calibration
-    let t = Instant::now();
-    f(out);
-    let one = t.elapsed().as_nanos().max(1);
-    let reps = ((MIN_RUN_NS / one) as usize).clamp(1, 100_000);
-    let mut best = f64::INFINITY;
-    let mut sums = Vec::with_capacity(RUNS);
+    let reps: Vec<usize> = queue
+        .iter_mut()
+        .map(|p| {
+            let t = Instant::now();
+            (p.f)(out);
+            let one = t.elapsed().as_nanos().max(1);
+            ((MIN_RUN_NS / one) as usize).clamp(1, 100_000)
+        })
+        .collect();
+    let mut best = vec![f64::INFINITY; queue.len()];
+    let mut sums = vec![Vec::with_capacity(RUNS); queue.len()];
+    let mut lattice0 = vec![None; queue.len()];
     for run in 0..RUNS {
-        out.iter_mut().for_each(|v| *v = f32::NAN);
-        let t = Instant::now();
-        for _ in 0..reps {
-            f(black_box(&mut out[..]));
-        }
-        let dt = t.elapsed().as_nanos() as f64;
-        let cs = checksum(black_box(&out[..]));
-        sums.push(cs);
-        let ns = dt / (reps * n) as f64;
-        writeln!(log, "{workload} | {name} | run {run} | reps {reps} | {ns:.3} ns/sample | checksum {cs:.6}").unwrap();
-        if ns < best {
-            best = ns;
+        for (i, p) in queue.iter_mut().enumerate() {
+            out.iter_mut().for_each(|v| *v = f32::NAN);
+            let t = Instant::now();
+            for _ in 0..reps[i] {
+                (p.f)(black_box(&mut out[..]));
+            }
+            let dt = t.elapsed().as_nanos() as f64;
+            let cs = checksum(black_box(&out[..]));
+            sums[i].push(cs);
+            let ns = dt / (reps[i] * n) as f64;
+            writeln!(log, "{} | {} | run {run} | reps {} | {ns:.3} ns/sample | checksum {cs:.6}", p.workload, p.name, reps[i]).unwrap();
+            best[i] = best[i].min(ns);
+            if run == RUNS - 1 {
+                lattice0[i] = p.lattice.map(|l| l(out));
+            }
         }
     }
-    let stable = sums.iter().all(|&c| c.to_bits() == sums[0].to_bits()) && sums[0].is_finite();
-    let lattice0 = lattice.map(|l| l(out));
-    eprintln!("  {workload:<22} {name:<34} {best:9.3} ns/sample  checksum {:.6}", sums[0]);
-    Row { workload: workload.to_string(), name, api, ns: best, checksum: sums[0], stable, lattice0 }
+    for (i, p) in queue.iter().enumerate() {
+        let s = &sums[i];
+        let stable = s.iter().all(|&c| c.to_bits() == s[0].to_bits()) && s[0].is_finite();
+        eprintln!("  {:<22} {:<34} {:9.3} ns/sample  checksum {:.6}", p.workload, p.name, best[i], s[0]);
+        rows.push(Row { workload: p.workload.clone(), name: p.name, api: p.api, ns: best[i], checksum: s[0], stable, lattice0: lattice0[i] });
+    }
 }
 
 // max |value| at lattice points of a grid with 16 samples per cell (Perlin-style noise is 0
@@ -367,6 +393,9 @@ pub fn main() {
     let l3: &dyn Fn(&[f32]) -> f32 = &lattice0_3d;
 
     for &oct in &[1u32, 3] {
+        // The `noise` crate's sources (declared before any queue that borrows them).
+        let nf_perlin = noise::Perlin::new(0);
+        let nf_fbm = noise_fbm(oct as usize);
         let fr = mnoise::Fractal::fbm(oct);
         let tag = if oct == 1 { "1 oct" } else { "fBm 3 oct" };
         let lat2 = if oct == 1 { Some(l2) } else { None };
@@ -374,20 +403,21 @@ pub fn main() {
 
         // ---------------- 2D grid 512x512 @ 1/16
         let w = format!("grid2 512^2 {tag}");
+        let mut pend: Vec<Pending> = Vec::new();
         let mut out = vec![0.0f32; G2 * G2];
         let g = mnoise::Grid::new([0.0, 0.0], [STEP; 2], [G2, G2]);
-        rows.push(if oct == 1 {
-            bench(&w, "mnoise", "fill_grid2", &mut out, lat2, &mut log, |o| mnoise::fill_grid2(&g, o).unwrap())
+        pend.push(if oct == 1 {
+            bench(&w, "mnoise", "fill_grid2", &mut out, lat2, &mut log, move |o| mnoise::fill_grid2(&g, o).unwrap())
         } else {
-            bench(&w, "mnoise", "Fractal::fill_grid2", &mut out, lat2, &mut log, |o| fr.fill_grid2(&g, o).unwrap())
+            bench(&w, "mnoise", "Fractal::fill_grid2", &mut out, lat2, &mut log, move |o| fr.fill_grid2(&g, o).unwrap())
         });
-        rows.push(bench(&w, "quick-noise (static)", "Grid builder fill", &mut out, lat2, &mut log, |o| {
+        pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", &mut out, lat2, &mut log, move |o| {
             qn_st_grid2(oct as usize, o)
         }));
-        rows.push(bench(&w, "quick-noise (runtime dispatch)", "Grid builder fill", &mut out, lat2, &mut log, |o| {
+        pend.push(bench(&w, "quick-noise (runtime dispatch)", "Grid builder fill", &mut out, lat2, &mut log, move |o| {
             qn_dyn_grid2(oct as usize, o)
         }));
-        rows.push(bench(&w, "simdnoise (simplex!)", "NoiseBuilder generate", &mut out, None, &mut log, |o| {
+        pend.push(bench(&w, "simdnoise (simplex!)", "NoiseBuilder generate", &mut out, None, &mut log, move |o| {
             let v = if oct == 1 {
                 simdnoise::NoiseBuilder::gradient_2d(G2, G2).with_freq(STEP).generate().0
             } else {
@@ -403,7 +433,7 @@ pub fn main() {
         }));
         {
             let n = fnl(STEP, oct);
-            rows.push(bench(&w, "fastnoise-lite", "loop get_noise_2d", &mut out, lat2, &mut log, |o| {
+            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_2d", &mut out, lat2, &mut log, move |o| {
                 for j in 0..G2 {
                     for i in 0..G2 {
                         o[i + G2 * j] = n.get_noise_2d(i as f32, j as f32);
@@ -411,9 +441,9 @@ pub fn main() {
                 }
             }));
         }
-        rows.push(if oct == 1 {
+        pend.push(if oct == 1 {
             let n = NfPerlin.frequency(STEP);
-            bench(&w, "noise-functions", "loop sample2", &mut out, lat2, &mut log, |o| {
+            bench(&w, "noise-functions", "loop sample2", &mut out, lat2, &mut log, move |o| {
                 for j in 0..G2 {
                     for i in 0..G2 {
                         o[i + G2 * j] = n.sample2([i as f32, j as f32]);
@@ -422,7 +452,7 @@ pub fn main() {
             })
         } else {
             let n = NfPerlin.fbm(oct, 0.5, 2.0).frequency(STEP);
-            bench(&w, "noise-functions", "loop sample2", &mut out, lat2, &mut log, |o| {
+            bench(&w, "noise-functions", "loop sample2", &mut out, lat2, &mut log, move |o| {
                 for j in 0..G2 {
                     for i in 0..G2 {
                         o[i + G2 * j] = n.sample2([i as f32, j as f32]);
@@ -430,30 +460,26 @@ pub fn main() {
                 }
             })
         });
-        {
-            let p = noise::Perlin::new(0);
-            let f = noise_fbm(oct as usize);
-            let src: &dyn NoiseFn<f64, 2> = if oct == 1 { &p } else { &f };
-            rows.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, lat2, &mut log, |o| {
-                for j in 0..G2 {
-                    for i in 0..G2 {
-                        o[i + G2 * j] = src.get([i as f64 / 16.0, j as f64 / 16.0]) as f32;
-                    }
+        let src: &dyn NoiseFn<f64, 2> = if oct == 1 { &nf_perlin } else { &nf_fbm };
+        pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, lat2, &mut log, move |o| {
+            for j in 0..G2 {
+                for i in 0..G2 {
+                    o[i + G2 * j] = src.get([i as f64 / 16.0, j as f64 / 16.0]) as f32;
                 }
-            }));
-            rows.push(bench(&w, "noise", "PlaneMapBuilder::new_fn build", &mut out, lat2, &mut log, |o| {
-                let m = noise::utils::PlaneMapBuilder::new_fn(|q: [f64; 2]| src.get(q))
-                    .set_size(G2, G2)
-                    .set_x_bounds(0.0, G2 as f64 / 16.0)
-                    .set_y_bounds(0.0, G2 as f64 / 16.0)
-                    .build();
-                for (d, s) in o.iter_mut().zip(m.iter()) {
-                    *d = *s as f32;
-                }
-            }));
-        }
+            }
+        }));
+        pend.push(bench(&w, "noise", "PlaneMapBuilder::new_fn build", &mut out, lat2, &mut log, move |o| {
+            let m = noise::utils::PlaneMapBuilder::new_fn(|q: [f64; 2]| src.get(q))
+                .set_size(G2, G2)
+                .set_x_bounds(0.0, G2 as f64 / 16.0)
+                .set_y_bounds(0.0, G2 as f64 / 16.0)
+                .build();
+            for (d, s) in o.iter_mut().zip(m.iter()) {
+                *d = *s as f32;
+            }
+        }));
         if oct == 1 {
-            rows.push(bench(&w, "mnoise::perlin::improved (z=0)", "loop noise3 (f64)", &mut out, lat2, &mut log, |o| {
+            pend.push(bench(&w, "mnoise::perlin::improved (z=0)", "loop noise3 (f64)", &mut out, lat2, &mut log, move |o| {
                 for j in 0..G2 {
                     for i in 0..G2 {
                         o[i + G2 * j] = mnoise::perlin::improved::noise3(i as f64 / 16.0, j as f64 / 16.0, 0.0) as f32;
@@ -462,22 +488,25 @@ pub fn main() {
             }));
         }
 
+        flush(pend, &mut out, &mut log, &mut rows);
+
         // ---------------- 3D grid 64^3 @ 1/16
         let w = format!("grid3 64^3 {tag}");
+        let mut pend: Vec<Pending> = Vec::new();
         let mut out = vec![0.0f32; G3 * G3 * G3];
         let g = mnoise::Grid::new([0.0; 3], [STEP; 3], [G3; 3]);
-        rows.push(if oct == 1 {
-            bench(&w, "mnoise", "fill_grid3", &mut out, lat3, &mut log, |o| mnoise::fill_grid3(&g, o).unwrap())
+        pend.push(if oct == 1 {
+            bench(&w, "mnoise", "fill_grid3", &mut out, lat3, &mut log, move |o| mnoise::fill_grid3(&g, o).unwrap())
         } else {
-            bench(&w, "mnoise", "Fractal::fill_grid3", &mut out, lat3, &mut log, |o| fr.fill_grid3(&g, o).unwrap())
+            bench(&w, "mnoise", "Fractal::fill_grid3", &mut out, lat3, &mut log, move |o| fr.fill_grid3(&g, o).unwrap())
         });
-        rows.push(bench(&w, "quick-noise (static)", "Grid builder fill", &mut out, lat3, &mut log, |o| {
+        pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", &mut out, lat3, &mut log, move |o| {
             qn_st_grid3(oct as usize, o)
         }));
-        rows.push(bench(&w, "quick-noise (runtime dispatch)", "Grid builder fill", &mut out, lat3, &mut log, |o| {
+        pend.push(bench(&w, "quick-noise (runtime dispatch)", "Grid builder fill", &mut out, lat3, &mut log, move |o| {
             qn_dyn_grid3(oct as usize, o)
         }));
-        rows.push(bench(&w, "simdnoise (simplex!)", "NoiseBuilder generate", &mut out, None, &mut log, |o| {
+        pend.push(bench(&w, "simdnoise (simplex!)", "NoiseBuilder generate", &mut out, None, &mut log, move |o| {
             let v = if oct == 1 {
                 simdnoise::NoiseBuilder::gradient_3d(G3, G3, G3).with_freq(STEP).generate().0
             } else {
@@ -493,7 +522,7 @@ pub fn main() {
         }));
         {
             let n = fnl(STEP, oct);
-            rows.push(bench(&w, "fastnoise-lite", "loop get_noise_3d", &mut out, lat3, &mut log, |o| {
+            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_3d", &mut out, lat3, &mut log, move |o| {
                 for k in 0..G3 {
                     for j in 0..G3 {
                         for i in 0..G3 {
@@ -503,9 +532,9 @@ pub fn main() {
                 }
             }));
         }
-        rows.push(if oct == 1 {
+        pend.push(if oct == 1 {
             let n = NfPerlin.frequency(STEP);
-            bench(&w, "noise-functions", "loop sample3", &mut out, lat3, &mut log, |o| {
+            bench(&w, "noise-functions", "loop sample3", &mut out, lat3, &mut log, move |o| {
                 for k in 0..G3 {
                     for j in 0..G3 {
                         for i in 0..G3 {
@@ -516,7 +545,7 @@ pub fn main() {
             })
         } else {
             let n = NfPerlin.fbm(oct, 0.5, 2.0).frequency(STEP);
-            bench(&w, "noise-functions", "loop sample3", &mut out, lat3, &mut log, |o| {
+            bench(&w, "noise-functions", "loop sample3", &mut out, lat3, &mut log, move |o| {
                 for k in 0..G3 {
                     for j in 0..G3 {
                         for i in 0..G3 {
@@ -526,23 +555,19 @@ pub fn main() {
                 }
             })
         });
-        {
-            let p = noise::Perlin::new(0);
-            let f = noise_fbm(oct as usize);
-            let src: &dyn NoiseFn<f64, 3> = if oct == 1 { &p } else { &f };
-            rows.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, lat3, &mut log, |o| {
-                for k in 0..G3 {
-                    for j in 0..G3 {
-                        for i in 0..G3 {
-                            o[i + G3 * (j + G3 * k)] =
-                                src.get([i as f64 / 16.0, j as f64 / 16.0, k as f64 / 16.0]) as f32;
-                        }
+        let src: &dyn NoiseFn<f64, 3> = if oct == 1 { &nf_perlin } else { &nf_fbm };
+        pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, lat3, &mut log, move |o| {
+            for k in 0..G3 {
+                for j in 0..G3 {
+                    for i in 0..G3 {
+                        o[i + G3 * (j + G3 * k)] =
+                            src.get([i as f64 / 16.0, j as f64 / 16.0, k as f64 / 16.0]) as f32;
                     }
                 }
-            }));
-        }
+            }
+        }));
         if oct == 1 {
-            rows.push(bench(&w, "mnoise::perlin::improved", "loop noise3 (f64)", &mut out, lat3, &mut log, |o| {
+            pend.push(bench(&w, "mnoise::perlin::improved", "loop noise3 (f64)", &mut out, lat3, &mut log, move |o| {
                 for k in 0..G3 {
                     for j in 0..G3 {
                         for i in 0..G3 {
@@ -555,6 +580,8 @@ pub fn main() {
             }));
         }
 
+        flush(pend, &mut out, &mut log, &mut rows);
+
         // ---------------- scattered points
         for &n in &[4096usize, 1 << 20] {
             let p = points(n, 0x5EED_0000 + n as u64);
@@ -564,150 +591,143 @@ pub fn main() {
 
             // 2D
             let w = format!("scat2 {nm} {tag}");
-            rows.push(if oct == 1 {
-                bench(&w, "mnoise", "fill2", &mut out, None, &mut log, |o| mnoise::fill2(xs, ys, o).unwrap())
+            let mut pend: Vec<Pending> = Vec::new();
+            pend.push(if oct == 1 {
+                bench(&w, "mnoise", "fill2", &mut out, None, &mut log, move |o| mnoise::fill2(xs, ys, o).unwrap())
             } else {
-                bench(&w, "mnoise", "Fractal::fill2", &mut out, None, &mut log, |o| fr.fill2(xs, ys, o).unwrap())
+                bench(&w, "mnoise", "Fractal::fill2", &mut out, None, &mut log, move |o| fr.fill2(xs, ys, o).unwrap())
             });
             if oct == 1 {
                 for (name, api, h) in [
                     ("mnoise (compute hash)", "fill2_with(Compute, ..)", mnoise::HashSource::Compute),
                     ("mnoise (table hash)", "fill2_with(Table, ..)", mnoise::HashSource::Table),
                 ] {
-                    rows.push(bench(&w, name, api, &mut out, None, &mut log, |o| mnoise::fill2_with(h, xs, ys, o).unwrap()));
+                    pend.push(bench(&w, name, api, &mut out, None, &mut log, move |o| mnoise::fill2_with(h, xs, ys, o).unwrap()));
                 }
             }
-            rows.push(if oct == 1 {
-                bench(&w, "mnoise (scalar loop)", "loop noise2", &mut out, None, &mut log, |o| {
+            pend.push(if oct == 1 {
+                bench(&w, "mnoise (scalar loop)", "loop noise2", &mut out, None, &mut log, move |o| {
                     for i in 0..o.len() {
                         o[i] = mnoise::noise2(xs[i], ys[i]);
                     }
                 })
             } else {
-                bench(&w, "mnoise (scalar loop)", "loop Fractal::eval2", &mut out, None, &mut log, |o| {
+                bench(&w, "mnoise (scalar loop)", "loop Fractal::eval2", &mut out, None, &mut log, move |o| {
                     for i in 0..o.len() {
                         o[i] = fr.eval2(xs[i], ys[i]);
                     }
                 })
             });
-            rows.push(bench(&w, "quick-noise (static)", "BatchNoise builder fill", &mut out, None, &mut log, |o| {
+            pend.push(bench(&w, "quick-noise (static)", "BatchNoise builder fill", &mut out, None, &mut log, move |o| {
                 qn_st_batch2(oct as usize, xs, ys, o)
             }));
-            rows.push(bench(&w, "quick-noise (runtime dispatch)", "BatchNoise builder fill", &mut out, None, &mut log, |o| {
+            pend.push(bench(&w, "quick-noise (runtime dispatch)", "BatchNoise builder fill", &mut out, None, &mut log, move |o| {
                 qn_dyn_batch2(oct as usize, xs, ys, o)
             }));
-            rows.push(bench(&w, "simdnoise (simplex!)", "avx2::simplex_2d/fbm_2d lanes", &mut out, None, &mut log, |o| {
+            pend.push(bench(&w, "simdnoise (simplex!)", "avx2::simplex_2d/fbm_2d lanes", &mut out, None, &mut log, move |o| {
                 sn::batch2(oct as u8, xs, ys, o)
             }));
-            {
-                let f = fnl(1.0, oct);
-                rows.push(bench(&w, "fastnoise-lite", "loop get_noise_2d", &mut out, None, &mut log, |o| {
-                    for i in 0..o.len() {
-                        o[i] = f.get_noise_2d(xs[i], ys[i]);
-                    }
-                }));
-            }
-            rows.push(if oct == 1 {
-                bench(&w, "noise-functions", "loop sample2", &mut out, None, &mut log, |o| {
+            let f = fnl(1.0, oct);
+            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_2d", &mut out, None, &mut log, move |o| {
+                for i in 0..o.len() {
+                    o[i] = f.get_noise_2d(xs[i], ys[i]);
+                }
+            }));
+            pend.push(if oct == 1 {
+                bench(&w, "noise-functions", "loop sample2", &mut out, None, &mut log, move |o| {
                     for i in 0..o.len() {
                         o[i] = NfPerlin.sample2([xs[i], ys[i]]);
                     }
                 })
             } else {
                 let f = NfPerlin.fbm(oct, 0.5, 2.0);
-                bench(&w, "noise-functions", "loop sample2", &mut out, None, &mut log, |o| {
+                bench(&w, "noise-functions", "loop sample2", &mut out, None, &mut log, move |o| {
                     for i in 0..o.len() {
                         o[i] = f.sample2([xs[i], ys[i]]);
                     }
                 })
             });
-            {
-                let pp = noise::Perlin::new(0);
-                let f = noise_fbm(oct as usize);
-                let src: &dyn NoiseFn<f64, 2> = if oct == 1 { &pp } else { &f };
-                rows.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, None, &mut log, |o| {
-                    for i in 0..o.len() {
-                        o[i] = src.get([xs[i] as f64, ys[i] as f64]) as f32;
-                    }
-                }));
-            }
+            let src: &dyn NoiseFn<f64, 2> = if oct == 1 { &nf_perlin } else { &nf_fbm };
+            pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, None, &mut log, move |o| {
+                for i in 0..o.len() {
+                    o[i] = src.get([xs[i] as f64, ys[i] as f64]) as f32;
+                }
+            }));
+
+            flush(pend, &mut out, &mut log, &mut rows);
 
             // 3D
             let w = format!("scat3 {nm} {tag}");
-            rows.push(if oct == 1 {
-                bench(&w, "mnoise", "fill3", &mut out, None, &mut log, |o| mnoise::fill3(xs, ys, zs, o).unwrap())
+            let mut pend: Vec<Pending> = Vec::new();
+            pend.push(if oct == 1 {
+                bench(&w, "mnoise", "fill3", &mut out, None, &mut log, move |o| mnoise::fill3(xs, ys, zs, o).unwrap())
             } else {
-                bench(&w, "mnoise", "Fractal::fill3", &mut out, None, &mut log, |o| fr.fill3(xs, ys, zs, o).unwrap())
+                bench(&w, "mnoise", "Fractal::fill3", &mut out, None, &mut log, move |o| fr.fill3(xs, ys, zs, o).unwrap())
             });
             if oct == 1 {
                 for (name, api, h) in [
                     ("mnoise (compute hash)", "fill3_with(Compute, ..)", mnoise::HashSource::Compute),
                     ("mnoise (table hash)", "fill3_with(Table, ..)", mnoise::HashSource::Table),
                 ] {
-                    rows.push(bench(&w, name, api, &mut out, None, &mut log, |o| mnoise::fill3_with(h, xs, ys, zs, o).unwrap()));
+                    pend.push(bench(&w, name, api, &mut out, None, &mut log, move |o| mnoise::fill3_with(h, xs, ys, zs, o).unwrap()));
                 }
             }
-            rows.push(if oct == 1 {
-                bench(&w, "mnoise (scalar loop)", "loop noise3", &mut out, None, &mut log, |o| {
+            pend.push(if oct == 1 {
+                bench(&w, "mnoise (scalar loop)", "loop noise3", &mut out, None, &mut log, move |o| {
                     for i in 0..o.len() {
                         o[i] = mnoise::noise3(xs[i], ys[i], zs[i]);
                     }
                 })
             } else {
-                bench(&w, "mnoise (scalar loop)", "loop Fractal::eval3", &mut out, None, &mut log, |o| {
+                bench(&w, "mnoise (scalar loop)", "loop Fractal::eval3", &mut out, None, &mut log, move |o| {
                     for i in 0..o.len() {
                         o[i] = fr.eval3(xs[i], ys[i], zs[i]);
                     }
                 })
             });
-            rows.push(bench(&w, "quick-noise (static)", "BatchNoise builder fill", &mut out, None, &mut log, |o| {
+            pend.push(bench(&w, "quick-noise (static)", "BatchNoise builder fill", &mut out, None, &mut log, move |o| {
                 qn_st_batch3(oct as usize, xs, ys, zs, o)
             }));
-            rows.push(bench(&w, "quick-noise (runtime dispatch)", "BatchNoise builder fill", &mut out, None, &mut log, |o| {
+            pend.push(bench(&w, "quick-noise (runtime dispatch)", "BatchNoise builder fill", &mut out, None, &mut log, move |o| {
                 qn_dyn_batch3(oct as usize, xs, ys, zs, o)
             }));
-            rows.push(bench(&w, "simdnoise (simplex!)", "avx2::simplex_3d/fbm_3d lanes", &mut out, None, &mut log, |o| {
+            pend.push(bench(&w, "simdnoise (simplex!)", "avx2::simplex_3d/fbm_3d lanes", &mut out, None, &mut log, move |o| {
                 sn::batch3(oct as u8, xs, ys, zs, o)
             }));
-            {
-                let f = fnl(1.0, oct);
-                rows.push(bench(&w, "fastnoise-lite", "loop get_noise_3d", &mut out, None, &mut log, |o| {
-                    for i in 0..o.len() {
-                        o[i] = f.get_noise_3d(xs[i], ys[i], zs[i]);
-                    }
-                }));
-            }
-            rows.push(if oct == 1 {
-                bench(&w, "noise-functions", "loop sample3", &mut out, None, &mut log, |o| {
+            let f = fnl(1.0, oct);
+            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_3d", &mut out, None, &mut log, move |o| {
+                for i in 0..o.len() {
+                    o[i] = f.get_noise_3d(xs[i], ys[i], zs[i]);
+                }
+            }));
+            pend.push(if oct == 1 {
+                bench(&w, "noise-functions", "loop sample3", &mut out, None, &mut log, move |o| {
                     for i in 0..o.len() {
                         o[i] = NfPerlin.sample3([xs[i], ys[i], zs[i]]);
                     }
                 })
             } else {
                 let f = NfPerlin.fbm(oct, 0.5, 2.0);
-                bench(&w, "noise-functions", "loop sample3", &mut out, None, &mut log, |o| {
+                bench(&w, "noise-functions", "loop sample3", &mut out, None, &mut log, move |o| {
                     for i in 0..o.len() {
                         o[i] = f.sample3([xs[i], ys[i], zs[i]]);
                     }
                 })
             });
-            {
-                let pp = noise::Perlin::new(0);
-                let f = noise_fbm(oct as usize);
-                let src: &dyn NoiseFn<f64, 3> = if oct == 1 { &pp } else { &f };
-                rows.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, None, &mut log, |o| {
-                    for i in 0..o.len() {
-                        o[i] = src.get([xs[i] as f64, ys[i] as f64, zs[i] as f64]) as f32;
-                    }
-                }));
-            }
+            let src: &dyn NoiseFn<f64, 3> = if oct == 1 { &nf_perlin } else { &nf_fbm };
+            pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, None, &mut log, move |o| {
+                for i in 0..o.len() {
+                    o[i] = src.get([xs[i] as f64, ys[i] as f64, zs[i] as f64]) as f32;
+                }
+            }));
             if oct == 1 {
-                rows.push(bench(&w, "mnoise::perlin::improved", "loop noise3 (f64)", &mut out, None, &mut log, |o| {
+                pend.push(bench(&w, "mnoise::perlin::improved", "loop noise3 (f64)", &mut out, None, &mut log, move |o| {
                     for i in 0..o.len() {
                         o[i] = mnoise::perlin::improved::noise3(xs[i] as f64, ys[i] as f64, zs[i] as f64) as f32;
                     }
                 }));
             }
+            flush(pend, &mut out, &mut log, &mut rows);
         }
     }
 
@@ -729,7 +749,7 @@ pub fn main() {
             "f32x4 (SSE2; batches 4 side by side in 3D, 2 otherwise)"
         }
     );
-    println!("best of {RUNS} runs; ratio = peer ns / mnoise ns (>1: mnoise faster)\n");
+    println!("best of {RUNS} rounds, each running every implementation of a workload once; ratio = peer ns / mnoise ns (>1: mnoise faster)\n");
     println!("| workload | implementation | API | ns/sample | ratio | checksum (run 1) | 9 runs same | max abs at lattice pts |");
     println!("|---|---|---|---:|---:|---:|:-:|---:|");
     let mut base = f64::NAN;
