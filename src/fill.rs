@@ -23,7 +23,21 @@ pub(crate) struct Dim<const N: usize>;
 /// kernel is latency-bound on x86 (measured with `cargo bench --bench compare`, x86-64-v3:
 /// 3D points 6.7 ns/sample on one `f32x8`, 5.0 on two, 5.3 on four; 2D 2.9, 2.8, 2.2).
 /// Targets without x86 vectors keep one vector (their lanes are arrays, or unmeasured).
+#[cfg(not(all(
+    feature = "runtime-dispatch",
+    target_arch = "x86_64",
+    not(target_feature = "avx2")
+)))]
 pub(crate) trait BatchLanes {
+    type L: Lane;
+}
+/// (With run-time dispatch, every dimension also has its AVX2 lanes.)
+#[cfg(all(
+    feature = "runtime-dispatch",
+    target_arch = "x86_64",
+    not(target_feature = "avx2")
+))]
+pub(crate) trait BatchLanes: crate::avx2::Avx2Lanes {
     type L: Lane;
 }
 
@@ -84,6 +98,10 @@ mod batch_lanes {
 /// AVX-512 (2D 12 to 25% and 3D 35 to 40% faster), since a table read costs one scalar load
 /// per lane. Grid fills hash once per cell, so there the choice does not matter (equal
 /// instruction counts, `cargo bench --bench instructions`).
+///
+/// With the `runtime-dispatch` feature (on by default) an x86-64 build without AVX2 runs
+/// the fills on AVX2 when the CPU has it, and then `HashSource::default()` is `Compute`;
+/// [`HashSource::DEFAULT`] is the build's own choice, fixed at compile time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum HashSource {
     /// Computed in the lanes (`v*v mod 61` in exact `f32` arithmetic); no memory reads.
@@ -108,7 +126,8 @@ pub struct LengthMismatch {
 }
 
 impl HashSource {
-    /// The default, as a constant (see the type's docs).
+    /// The default of the build's own lanes, as a constant (see the type's docs; with
+    /// run-time dispatch to AVX2, [`HashSource::default()`] may differ).
     pub const DEFAULT: HashSource = if cfg!(target_feature = "avx") {
         HashSource::Compute
     } else {
@@ -117,8 +136,18 @@ impl HashSource {
 }
 
 impl Default for HashSource {
+    /// [`HashSource::DEFAULT`], or `Compute` where the fills run on AVX2 by run-time
+    /// dispatch.
     #[inline]
     fn default() -> Self {
+        #[cfg(all(
+            feature = "runtime-dispatch",
+            target_arch = "x86_64",
+            not(target_feature = "avx2")
+        ))]
+        if crate::avx2::available() {
+            return HashSource::Compute;
+        }
         HashSource::DEFAULT
     }
 }
@@ -160,13 +189,31 @@ pub(crate) fn check_lengths<const N: usize>(
     }
 }
 
+/// What a batch fill evaluates at a vector of points. A trait with an always-inlined
+/// method, not a closure: a closure body is a function of its own that the compiler may keep
+/// out of line, and on the AVX2 path (`avx2.rs`) everything must be inlined into the
+/// `#[target_feature]` entry function for its intrinsics to be inlined.
+pub(crate) trait PointField<L, const N: usize> {
+    fn eval(&self, p: [L; N]) -> L;
+}
+
+/// The noise itself, with hash strategy `S`.
+pub(crate) struct NoiseField<S>(core::marker::PhantomData<S>);
+
+impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N> for NoiseField<S> {
+    #[inline(always)]
+    fn eval(&self, p: [L; N]) -> L {
+        kernel::noise::<L, S, N>(p)
+    }
+}
+
 /// `out[i] = field(inputs[..][i])` on `L` lanes; the last partial vector is padded with
 /// zeros and only its real lanes are written. Lengths must have been checked.
 #[inline(always)]
 pub(crate) fn fill_points<L: Lane, const N: usize>(
     inputs: [&[f32]; N],
     out: &mut [f32],
-    field: impl Fn([L; N]) -> L,
+    field: &impl PointField<L, N>,
 ) {
     let w = L::LANES;
     let n = out.len();
@@ -176,7 +223,7 @@ pub(crate) fn fill_points<L: Lane, const N: usize>(
         for k in 0..N {
             p[k] = L::load(&inputs[k][i..]);
         }
-        field(p).store(&mut out[i..]);
+        field.eval(p).store(&mut out[i..]);
         i += w;
     }
     if i < n {
@@ -190,7 +237,7 @@ pub(crate) fn fill_points<L: Lane, const N: usize>(
             p[k] = L::load(&buf[k]);
         }
         let mut o = [0f32; MAX_LANES];
-        field(p).store(&mut o);
+        field.eval(p).store(&mut o);
         out[i..].copy_from_slice(&o[..rem]);
     }
 }
@@ -207,14 +254,35 @@ where
     Dim<N>: BatchLanes,
 {
     check_lengths(function, inputs, out.len())?;
-    type L<const N: usize> = <Dim<N> as BatchLanes>::L;
-    match hash {
-        HashSource::Compute => {
-            fill_points::<L<N>, N>(inputs, out, kernel::noise::<L<N>, Compute, N>)
-        }
-        HashSource::Table => fill_points::<L<N>, N>(inputs, out, kernel::noise::<L<N>, Table, N>),
+    #[cfg(all(
+        feature = "runtime-dispatch",
+        target_arch = "x86_64",
+        not(target_feature = "avx2")
+    ))]
+    if crate::avx2::try_noise_points(hash, inputs, out) {
+        return Ok(());
     }
+    noise_points::<<Dim<N> as BatchLanes>::L, N>(hash, inputs, out);
     Ok(())
+}
+
+/// The batch fill of `noise` on lanes `L`. Lengths must have been checked.
+#[inline(always)]
+pub(crate) fn noise_points<L: Lane, const N: usize>(
+    hash: HashSource,
+    inputs: [&[f32]; N],
+    out: &mut [f32],
+) {
+    match hash {
+        HashSource::Compute => fill_points::<L, N>(
+            inputs,
+            out,
+            &NoiseField::<Compute>(core::marker::PhantomData),
+        ),
+        HashSource::Table => {
+            fill_points::<L, N>(inputs, out, &NoiseField::<Table>(core::marker::PhantomData))
+        }
+    }
 }
 
 macro_rules! fill_fns {

@@ -1,9 +1,9 @@
 //! Fractal sums of octaves: fBm, turbulence and ridged noise, on every path.
 
 use crate::fill::{
-    BatchLanes, Dim, HashSource, LengthMismatch, Widest, check_lengths, fill_points,
+    BatchLanes, Dim, HashSource, LengthMismatch, PointField, Widest, check_lengths, fill_points,
 };
-use crate::grid::{Grid, GridMismatch, GridScratch, grid_engine};
+use crate::grid::{Emit, Grid, GridMismatch, GridScratch, grid_engine};
 use crate::kernel::{self, Compute, Table};
 use crate::lane::Lane;
 
@@ -169,6 +169,44 @@ fn term<L: Lane, const N: usize>(kind: FractalKind, n: L) -> L {
     }
 }
 
+/// A fractal at a vector of points, with hash strategy `S` (see [`PointField`]).
+struct FractalField<'a, S> {
+    f: &'a Fractal,
+    scale: (f32, f32),
+    strategy: core::marker::PhantomData<S>,
+}
+
+impl<'a, S> FractalField<'a, S> {
+    #[inline(always)]
+    fn new(f: &'a Fractal, scale: (f32, f32)) -> Self {
+        FractalField {
+            f,
+            scale,
+            strategy: core::marker::PhantomData,
+        }
+    }
+}
+
+impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N> for FractalField<'_, S> {
+    #[inline(always)]
+    fn eval(&self, p: [L; N]) -> L {
+        eval::<L, S, N>(self.f, self.scale, p)
+    }
+}
+
+/// An octave of a grid fill: `old + amp * term(noise)`.
+struct Accumulate<const N: usize> {
+    amp: f32,
+    kind: FractalKind,
+}
+
+impl<L: Lane, const N: usize> Emit<L> for Accumulate<N> {
+    #[inline(always)]
+    fn emit(&self, n: L, old: L) -> L {
+        old + L::splat(self.amp) * term::<L, N>(self.kind, n)
+    }
+}
+
 /// `clamp(sum * norm)` to `[lo, 1]`; NaN stays NaN.
 #[inline(always)]
 fn finish<L: Lane>(norm: f32, lo: f32, sum: L) -> L {
@@ -216,18 +254,35 @@ where
     Dim<N>: BatchLanes,
 {
     check_lengths(function, inputs, out.len())?;
+    #[cfg(all(
+        feature = "runtime-dispatch",
+        target_arch = "x86_64",
+        not(target_feature = "avx2")
+    ))]
+    if crate::avx2::try_fractal_points(f, inputs, out) {
+        return Ok(());
+    }
+    fractal_points::<<Dim<N> as BatchLanes>::L, N>(f, inputs, out);
+    Ok(())
+}
+
+/// The batch fill of a fractal on lanes `L`. Lengths must have been checked.
+#[inline(always)]
+pub(crate) fn fractal_points<L: Lane, const N: usize>(
+    f: &Fractal,
+    inputs: [&[f32]; N],
+    out: &mut [f32],
+) {
     // The normalization once per call, not once per vector.
     let scale = f.scale(N);
-    type L<const N: usize> = <Dim<N> as BatchLanes>::L;
     match f.hash {
         HashSource::Compute => {
-            fill_points::<L<N>, N>(inputs, out, |p| eval::<L<N>, Compute, N>(f, scale, p))
+            fill_points::<L, N>(inputs, out, &FractalField::<Compute>::new(f, scale))
         }
         HashSource::Table => {
-            fill_points::<L<N>, N>(inputs, out, |p| eval::<L<N>, Table, N>(f, scale, p))
+            fill_points::<L, N>(inputs, out, &FractalField::<Table>::new(f, scale))
         }
     }
-    Ok(())
 }
 
 #[inline(always)]
@@ -241,27 +296,44 @@ where
     Dim<N>: GridScratch,
 {
     grid.check(function, out.len())?;
+    #[cfg(all(
+        feature = "runtime-dispatch",
+        target_arch = "x86_64",
+        not(target_feature = "avx2")
+    ))]
+    if crate::avx2::try_fractal_grid(f, grid, out) {
+        return Ok(());
+    }
+    fractal_grid::<Widest, N>(f, grid, out);
+    Ok(())
+}
+
+/// The grid fill of a fractal on lanes `L`. Lengths must have been checked.
+#[inline(always)]
+pub(crate) fn fractal_grid<L: Lane, const N: usize>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
+where
+    Dim<N>: GridScratch,
+{
     let kind = f.kind;
     out.fill(0.0);
     for (freq, amp) in f.octave_params() {
         // The coordinate of an octave is the sample's coordinate times its frequency,
         // exactly as the per-point paths compute it.
         let coord = |k, t| grid.coord(k, t) * freq;
-        let emit = |n, old| old + Widest::splat(amp) * term::<Widest, N>(kind, n);
+        let emit = Accumulate::<N> { amp, kind };
         match f.hash {
-            HashSource::Compute => grid_engine::<Widest, Compute, N>(grid.size, out, coord, emit),
-            HashSource::Table => grid_engine::<Widest, Table, N>(grid.size, out, coord, emit),
+            HashSource::Compute => grid_engine::<L, Compute, N>(grid.size, out, coord, &emit),
+            HashSource::Table => grid_engine::<L, Table, N>(grid.size, out, coord, &emit),
         }
     }
     let (norm, lo) = f.scale(N);
-    let mut chunks = out.chunks_exact_mut(Widest::LANES);
+    let mut chunks = out.chunks_exact_mut(L::LANES);
     for c in &mut chunks {
-        finish(norm, lo, Widest::load(c)).store(c);
+        finish(norm, lo, L::load(c)).store(c);
     }
     for v in chunks.into_remainder() {
         *v = finish(norm, lo, *v);
     }
-    Ok(())
 }
 
 macro_rules! fractal_methods {

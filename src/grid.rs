@@ -249,23 +249,38 @@ fn grid_corner<L: Lane, const N: usize, const C: usize>(
     if C >= 1 << N {
         return L::splat(0.0);
     }
-    let at = |k: usize| L::load_bits(&words[(C * N + k) * cols + v..]);
-    let mut sum = L::from_bits(at(0));
+    let mut sum = L::from_bits(L::load_bits(&words[C * N * cols + v..]));
     for (k, a) in ax.iter().enumerate().skip(1) {
         let d = if (C >> k) & 1 == 0 { a.f } else { a.f1 };
-        sum = sum + d.flip(at(k));
+        sum = sum + d.flip(L::load_bits(&words[(C * N + k) * cols + v..]));
     }
     sum
 }
 
-/// The grid engine. For every sample, `emit(noise, old)` gives the value stored over the
-/// `old` value of `out` (the noise at coordinate `coord(k, t)` on each axis `k`).
+/// What a grid fill stores for a vector of samples, given the noise and the old contents
+/// (a trait for the reason [`PointField`](crate::fill::PointField) is one).
+pub(crate) trait Emit<L> {
+    fn emit(&self, n: L, old: L) -> L;
+}
+
+/// Store the noise.
+pub(crate) struct Store;
+
+impl<L> Emit<L> for Store {
+    #[inline(always)]
+    fn emit(&self, n: L, _old: L) -> L {
+        n
+    }
+}
+
+/// The grid engine. For every sample, `emit.emit(noise, old)` gives the value stored over
+/// the `old` value of `out` (the noise at coordinate `coord(k, t)` on each axis `k`).
 #[inline(always)]
 pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
     size: [usize; N],
     out: &mut [f32],
     coord: impl Fn(usize, usize) -> f32,
-    emit: impl Fn(L, L) -> L,
+    emit: &impl Emit<L>,
 ) where
     Dim<N>: GridScratch,
 {
@@ -377,11 +392,11 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
                 let n = kernel::interpolate::<L, N>(&s, vals);
                 let dst = &mut out[base + v..base + cols];
                 if dst.len() >= lanes {
-                    emit(n, L::load(dst)).store(dst);
+                    emit.emit(n, L::load(dst)).store(dst);
                 } else {
                     let mut tmp = [0f32; MAX_LANES];
                     tmp[..dst.len()].copy_from_slice(dst);
-                    emit(n, L::load(&tmp)).store(&mut tmp);
+                    emit.emit(n, L::load(&tmp)).store(&mut tmp);
                     let len = dst.len();
                     dst.copy_from_slice(&tmp[..len]);
                 }
@@ -404,15 +419,29 @@ where
     Dim<N>: GridScratch,
 {
     grid.check(function, out.len())?;
-    let coord = |k, t| grid.coord(k, t);
-    let emit = |n, _old| n;
-    match hash {
-        HashSource::Compute => {
-            grid_engine::<Widest, kernel::Compute, N>(grid.size, out, coord, emit)
-        }
-        HashSource::Table => grid_engine::<Widest, kernel::Table, N>(grid.size, out, coord, emit),
+    #[cfg(all(
+        feature = "runtime-dispatch",
+        target_arch = "x86_64",
+        not(target_feature = "avx2")
+    ))]
+    if crate::avx2::try_noise_grid(hash, grid, out) {
+        return Ok(());
     }
+    noise_grid::<Widest, N>(hash, grid, out);
     Ok(())
+}
+
+/// The grid fill of `noise` on lanes `L`. Lengths must have been checked.
+#[inline(always)]
+pub(crate) fn noise_grid<L: Lane, const N: usize>(hash: HashSource, grid: &Grid<N>, out: &mut [f32])
+where
+    Dim<N>: GridScratch,
+{
+    let coord = |k, t| grid.coord(k, t);
+    match hash {
+        HashSource::Compute => grid_engine::<L, kernel::Compute, N>(grid.size, out, coord, &Store),
+        HashSource::Table => grid_engine::<L, kernel::Table, N>(grid.size, out, coord, &Store),
+    }
 }
 
 macro_rules! grid_fns {

@@ -183,19 +183,27 @@ fn corner<L: Lane, S: Strategy, const N: usize, const C: usize>(
     ax: &[Axis<L>; N],
     h: &[L::Bits; MAX_CORNERS],
 ) -> L {
-    let term = |k: usize| {
-        let a = &ax[k];
-        let d = if (C >> k) & 1 == 0 { a.f } else { a.f1 };
-        d.flip(L::bit_to_sign(h[C], S::BASE[C] + k as u32))
-    };
+    // (Plain code, no closures, here and in everything the fills inline: a closure is a
+    // function of its own, which the AVX2 path of `avx2.rs` must not be left with.)
     if C >= 1 << N {
         return L::splat(0.0);
     }
-    let mut sum = term(0);
-    for k in 1..N {
-        sum = sum + term(k);
+    let mut sum = corner_term::<L, S, C>(&ax[0], h, 0);
+    for (k, a) in ax.iter().enumerate().skip(1) {
+        sum = sum + corner_term::<L, S, C>(a, h, k);
     }
     sum
+}
+
+/// Corner `C`'s distance on axis `k`, signed by its gradient component.
+#[inline(always)]
+fn corner_term<L: Lane, S: Strategy, const C: usize>(
+    a: &Axis<L>,
+    h: &[L::Bits; MAX_CORNERS],
+    k: usize,
+) -> L {
+    let d = if (C >> k) & 1 == 0 { a.f } else { a.f1 };
+    d.flip(L::bit_to_sign(h[C], S::BASE[C] + k as u32))
 }
 
 /// `a + t*(b - a)`.

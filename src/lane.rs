@@ -234,6 +234,11 @@ macro_rules! impl_lane {
 /// dependency chains (the hash of a 3D corner is three `P` steps of six dependent operations
 /// each); two independent halves let the CPU overlap them. Every operation is `L`'s, lane
 /// by lane, so the bits are `L`'s.
+/// (Only the x86 fills use it.)
+#[cfg_attr(
+    not(any(target_arch = "x86_64", target_arch = "x86")),
+    allow(dead_code)
+)]
 #[derive(Clone, Copy)]
 pub(crate) struct Pair<L>(L, L);
 

@@ -61,11 +61,19 @@
 //!
 //! # Crate features
 //!
-//! None. The crate is `#![no_std]`, needs no allocator and depends only on [`wide`] and
-//! `libm` (both with default features off; `wide` is re-exported as [`mnoise::wide`](wide) so that
-//! callers use the same version). SIMD is chosen at compile time by the target features:
-//! see the README's "Enabling SIMD". The 8-lane functions run on two 4-lane halves where
-//! the target has no 256-bit vectors, and on plain arrays where it has no SIMD at all.
+//! - `runtime-dispatch` (default): on x86-64 builds without AVX2 (the default target is
+//!   SSE2 only), the batch and grid fills run on AVX2 lanes when the CPU has AVX2, detected
+//!   once with CPUID. Same bits either way; no effect on other targets or on the lane
+//!   functions. This is the crate's only `unsafe` code (`core::arch` intrinsics behind the
+//!   detection; the soundness argument is in `src/avx2.rs`). Turn it off with
+//!   `default-features = false` to keep the build's own lanes.
+//!
+//! The crate is `#![no_std]`, needs no allocator and depends only on [`wide`] and `libm`
+//! (both with default features off; `wide` is re-exported as [`mnoise::wide`](wide) so that
+//! callers use the same version). Apart from that dispatch, SIMD is chosen at compile time by
+//! the target features: see the README's "Enabling SIMD". The 8-lane functions run on two
+//! 4-lane halves where the target has no 256-bit vectors, and on plain arrays where it has no
+//! SIMD at all.
 //!
 //! # Determinism
 //!
@@ -98,12 +106,18 @@
 //! Rust 1.89 (the minimum of `wide` 1.7), checked in CI.
 
 #![no_std]
-#![forbid(unsafe_code)]
+#![deny(unsafe_code)]
 #![deny(missing_docs)]
 #![warn(clippy::missing_inline_in_public_items)]
 
 pub use wide;
 
+#[cfg(all(
+    feature = "runtime-dispatch",
+    target_arch = "x86_64",
+    not(target_feature = "avx2")
+))]
+mod avx2;
 mod fill;
 mod fractal;
 mod grid;

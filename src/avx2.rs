@@ -1,0 +1,329 @@
+//! Run-time dispatch of the fills to AVX2, for x86-64 builds compiled without it (the
+//! default `x86_64-unknown-linux-gnu` target is SSE2 only).
+//!
+//! `wide` chooses its backend when it is compiled, so a default build's `wide` types are
+//! SSE2 code even inside an AVX2 function. This module has its own 8-lane type, [`F8`],
+//! written with `core::arch` AVX2 intrinsics. It implements [`Lane`] with exactly the
+//! operations `wide`'s AVX2 backend uses (`vroundps` floor, ordered compares with
+//! `vblendvps`, `vcvttps2dq`, plain `+ - *`, integer shifts and bit operations), so its bits
+//! are those of every other path, and the tests check them on every machine that has AVX2.
+//! The generic fills run on it inside `#[target_feature(enable = "avx2")]` entry functions,
+//! which are called only after the CPU and the operating system were found to support AVX2.
+//!
+//! # Safety
+//!
+//! The intrinsics are `unsafe` to call where AVX2 is not known to be present. The
+//! invariant that makes every `unsafe` block here sound: a value of type [`F8`] or [`B8`]
+//! exists only while code runs inside one of the `#[target_feature(enable = "avx2")]`
+//! functions below. The types are private to this module; outside it they are named only
+//! as the associated types of `Dim<N>`'s lane traits, whose only users are these entry
+//! functions. The entry functions are private and called only from the `try_*` functions,
+//! after [`available`] returned `true`. Loads and stores go through `first_chunk`, so they
+//! stay in bounds.
+
+#![allow(unsafe_code)]
+
+use core::arch::x86_64::{
+    __m256, __m256i, _CMP_GE_OQ, _CMP_LE_OQ, _CMP_LT_OQ, _mm_cvtsi32_si128, _mm256_add_ps,
+    _mm256_and_ps, _mm256_and_si256, _mm256_blendv_ps, _mm256_castps_si256, _mm256_castsi256_ps,
+    _mm256_cmp_ps, _mm256_cvttps_epi32, _mm256_floor_ps, _mm256_loadu_ps, _mm256_loadu_si256,
+    _mm256_mul_ps, _mm256_or_si256, _mm256_set1_epi32, _mm256_set1_ps, _mm256_sll_epi32,
+    _mm256_srl_epi32, _mm256_storeu_ps, _mm256_storeu_si256, _mm256_sub_ps, _mm256_xor_ps,
+};
+use core::ops::{Add, Mul, Sub};
+use core::sync::atomic::{AtomicU8, Ordering};
+
+use crate::fill::{Dim, HashSource};
+use crate::fractal::Fractal;
+use crate::grid::{Grid, GridScratch};
+use crate::lane::{Lane, Pair, SIGN};
+
+/// 8 `f32` lanes in one AVX register.
+#[derive(Clone, Copy)]
+pub(crate) struct F8(__m256);
+
+/// 8 `u32` lanes in one AVX register.
+#[derive(Clone, Copy)]
+pub(crate) struct B8(__m256i);
+
+impl Add for F8 {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        // SAFETY: see the module docs (F8 exists only inside AVX2 functions).
+        F8(unsafe { _mm256_add_ps(self.0, o.0) })
+    }
+}
+
+impl Sub for F8 {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        // SAFETY: see the module docs.
+        F8(unsafe { _mm256_sub_ps(self.0, o.0) })
+    }
+}
+
+impl Mul for F8 {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        // SAFETY: see the module docs.
+        F8(unsafe { _mm256_mul_ps(self.0, o.0) })
+    }
+}
+
+#[inline(always)]
+fn splat_u(v: u32) -> __m256i {
+    // SAFETY: see the module docs; only called from F8's methods.
+    unsafe { _mm256_set1_epi32(v as i32) }
+}
+
+// SAFETY, for every `unsafe` block in this impl: see the module docs (the receiver or the
+// result is an F8/B8, so the code runs inside an AVX2 function); pointer loads and stores
+// use arrays of exactly 8 elements.
+impl Lane for F8 {
+    type Bits = B8;
+
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        F8(unsafe { _mm256_set1_ps(v) })
+    }
+    #[inline(always)]
+    fn floor(self) -> Self {
+        F8(unsafe { _mm256_floor_ps(self.0) })
+    }
+    #[inline(always)]
+    fn select_lt(a: Self, b: Self, t: Self, f: Self) -> Self {
+        F8(unsafe { _mm256_blendv_ps(f.0, t.0, _mm256_cmp_ps::<_CMP_LT_OQ>(a.0, b.0)) })
+    }
+    #[inline(always)]
+    fn select_le(a: Self, b: Self, t: Self, f: Self) -> Self {
+        F8(unsafe { _mm256_blendv_ps(f.0, t.0, _mm256_cmp_ps::<_CMP_LE_OQ>(a.0, b.0)) })
+    }
+    #[inline(always)]
+    fn select_ge(a: Self, b: Self, t: Self, f: Self) -> Self {
+        F8(unsafe { _mm256_blendv_ps(f.0, t.0, _mm256_cmp_ps::<_CMP_GE_OQ>(a.0, b.0)) })
+    }
+    #[inline(always)]
+    fn to_bits(self) -> B8 {
+        B8(unsafe { _mm256_castps_si256(self.0) })
+    }
+    #[inline(always)]
+    fn flip(self, sign: B8) -> Self {
+        F8(unsafe { _mm256_xor_ps(self.0, _mm256_castsi256_ps(sign.0)) })
+    }
+    #[inline(always)]
+    fn bit_to_sign(b: B8, bit: u32) -> B8 {
+        let count = (31 - bit) as i32;
+        B8(unsafe {
+            _mm256_and_si256(
+                _mm256_sll_epi32(b.0, _mm_cvtsi32_si128(count)),
+                splat_u(SIGN),
+            )
+        })
+    }
+    #[inline(always)]
+    fn field_to_f32(b: B8, shift: u32, mask: u32) -> Self {
+        // A value v < 2^23 ORed into the mantissa of 2^23 is the float 2^23 + v.
+        const TWO23: f32 = 8_388_608.0;
+        unsafe {
+            let v = _mm256_and_si256(
+                _mm256_srl_epi32(b.0, _mm_cvtsi32_si128(shift as i32)),
+                splat_u(mask),
+            );
+            let f = _mm256_castsi256_ps(_mm256_or_si256(v, splat_u(TWO23.to_bits())));
+            F8(_mm256_sub_ps(f, _mm256_set1_ps(TWO23)))
+        }
+    }
+    #[inline(always)]
+    fn gather(self, table: &[u16]) -> B8 {
+        let mut idx = [0i32; 8];
+        unsafe { _mm256_storeu_si256(idx.as_mut_ptr().cast(), _mm256_cvttps_epi32(self.0)) };
+        // As in the `wide` lanes: a negative index would be huge and fail the bounds check;
+        // the kernel passes only indices in range (tested exhaustively).
+        let e = idx.map(|i| u32::from(table[i as usize]));
+        B8(unsafe { _mm256_loadu_si256(e.as_ptr().cast()) })
+    }
+    const LANES: usize = 8;
+    #[inline(always)]
+    fn load(s: &[f32]) -> Self {
+        match s.first_chunk::<8>() {
+            Some(a) => F8(unsafe { _mm256_loadu_ps(a.as_ptr()) }),
+            None => Self::splat(0.0),
+        }
+    }
+    #[inline(always)]
+    fn store(self, out: &mut [f32]) {
+        if let Some(o) = out.first_chunk_mut::<8>() {
+            unsafe { _mm256_storeu_ps(o.as_mut_ptr(), self.0) }
+        }
+    }
+    #[inline(always)]
+    fn load_bits(s: &[u32]) -> B8 {
+        match s.first_chunk::<8>() {
+            Some(a) => B8(unsafe { _mm256_loadu_si256(a.as_ptr().cast()) }),
+            None => B8(splat_u(0)),
+        }
+    }
+    #[inline(always)]
+    fn store_bits(b: B8, out: &mut [u32]) {
+        if let Some(o) = out.first_chunk_mut::<8>() {
+            unsafe { _mm256_storeu_si256(o.as_mut_ptr().cast(), b.0) }
+        }
+    }
+    #[inline(always)]
+    fn from_bits(b: B8) -> Self {
+        F8(unsafe { _mm256_castsi256_ps(b.0) })
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F8(unsafe { _mm256_and_ps(self.0, _mm256_castsi256_ps(splat_u(!SIGN))) })
+    }
+}
+
+/// The batch lanes on the AVX2 path, as on a `-C target-cpu=x86-64-v3` build: four
+/// vectors side by side in 1D and 2D, two in 3D and 4D (see `fill::BatchLanes`).
+pub(crate) trait Avx2Lanes {
+    type L: Lane;
+}
+
+impl Avx2Lanes for Dim<1> {
+    type L = Pair<Pair<F8>>;
+}
+impl Avx2Lanes for Dim<2> {
+    type L = Pair<Pair<F8>>;
+}
+impl Avx2Lanes for Dim<3> {
+    type L = Pair<F8>;
+}
+impl Avx2Lanes for Dim<4> {
+    type L = Pair<F8>;
+}
+
+/// 0: not checked yet, 1: no AVX2, 2: AVX2.
+static STATE: AtomicU8 = AtomicU8::new(0);
+
+/// Whether this CPU and operating system run AVX2 code (checked once, then cached).
+#[inline]
+pub(crate) fn available() -> bool {
+    match STATE.load(Ordering::Relaxed) {
+        1 => false,
+        2 => true,
+        _ => {
+            let yes = detect();
+            STATE.store(if yes { 2 } else { 1 }, Ordering::Relaxed);
+            yes
+        }
+    }
+}
+
+/// CPUID and XGETBV: the CPU has AVX and AVX2, and the operating system saves the AVX
+/// registers (OSXSAVE, and XCR0 with the SSE and AVX state bits).
+#[allow(unused_unsafe)] // `__cpuid` is a safe function on newer compilers
+fn detect() -> bool {
+    use core::arch::x86_64::{__cpuid, __cpuid_count};
+    // SAFETY: CPUID exists on every x86-64 CPU.
+    let max = unsafe { __cpuid(0) }.eax;
+    if max < 7 {
+        return false;
+    }
+    let l1 = unsafe { __cpuid(1) };
+    let (osxsave, avx) = (l1.ecx & (1 << 27) != 0, l1.ecx & (1 << 28) != 0);
+    if !(osxsave && avx) {
+        return false;
+    }
+    // SAFETY: OSXSAVE is set, so XGETBV is enabled.
+    if unsafe { xcr0() } & 0b110 != 0b110 {
+        return false;
+    }
+    unsafe { __cpuid_count(7, 0) }.ebx & (1 << 5) != 0
+}
+
+/// XCR0, the register of the state components the operating system saves.
+#[target_feature(enable = "xsave")]
+unsafe fn xcr0() -> u64 {
+    // SAFETY: the caller checked OSXSAVE; the function enables the `xsave` feature.
+    unsafe { core::arch::x86_64::_xgetbv(0) }
+}
+
+/// Runs `$body` (which names the lane type `$L`) in an AVX2 function if AVX2 is available;
+/// `true` if it ran.
+macro_rules! on_avx2 {
+    ($(#[$m:meta])* fn $try:ident / $entry:ident <$n:ident> ($($arg:ident: $t:ty),*) where $bound:path;
+     $L:ident => $body:expr) => {
+        $(#[$m])*
+        #[inline]
+        pub(crate) fn $try<const $n: usize>($($arg: $t),*) -> bool
+        where
+            Dim<$n>: $bound,
+        {
+            if !available() {
+                return false;
+            }
+            // SAFETY: `available()` found AVX2 on this CPU and operating system.
+            unsafe { $entry::<$n>($($arg),*) };
+            true
+        }
+
+        #[target_feature(enable = "avx2")]
+        fn $entry<const $n: usize>($($arg: $t),*)
+        where
+            Dim<$n>: $bound,
+        {
+            type $L<const $n: usize> = <Dim<$n> as $bound>::L;
+            $body
+        }
+    };
+}
+
+on_avx2! {
+    /// The batch fill of `noise` on AVX2.
+    fn try_noise_points / noise_points_avx2<N>(hash: HashSource, inputs: [&[f32]; N], out: &mut [f32])
+        where Avx2Lanes;
+    L => crate::fill::noise_points::<L<N>, N>(hash, inputs, out)
+}
+
+on_avx2! {
+    /// The batch fill of a fractal on AVX2.
+    fn try_fractal_points / fractal_points_avx2<N>(f: &Fractal, inputs: [&[f32]; N], out: &mut [f32])
+        where Avx2Lanes;
+    L => crate::fractal::fractal_points::<L<N>, N>(f, inputs, out)
+}
+
+/// The grid lanes on the AVX2 path: one `F8`, as on an x86-64-v3 build.
+pub(crate) trait Avx2Grid: GridScratch {
+    type L: Lane;
+}
+
+impl<const N: usize> Avx2Grid for Dim<N>
+where
+    Dim<N>: GridScratch,
+{
+    type L = F8;
+}
+
+on_avx2! {
+    /// The grid fill of `noise` on AVX2.
+    fn try_noise_grid / noise_grid_avx2<N>(hash: HashSource, grid: &Grid<N>, out: &mut [f32])
+        where Avx2Grid;
+    L => crate::grid::noise_grid::<L<N>, N>(hash, grid, out)
+}
+
+on_avx2! {
+    /// The grid fill of a fractal on AVX2.
+    fn try_fractal_grid / fractal_grid_avx2<N>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
+        where Avx2Grid;
+    L => crate::fractal::fractal_grid::<L<N>, N>(f, grid, out)
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+
+    /// The detection agrees with the standard library's.
+    #[test]
+    fn detection_matches_std() {
+        assert_eq!(super::available(), std::is_x86_feature_detected!("avx2"));
+    }
+}
