@@ -384,6 +384,8 @@ pub fn main() {
             "f32x16 (AVX-512; batches 2 side by side)"
         } else if cfg!(target_feature = "avx") {
             "f32x8 (AVX; batches 4 side by side in 1D/2D, 2 in 3D/4D)"
+        } else if cfg!(feature = "runtime-dispatch") && std::is_x86_feature_detected!("avx2") {
+            "fills dispatched at run time to AVX2 (f32x8; batches 4 side by side in 1D/2D, 2 in 3D/4D)"
         } else {
             "f32x4 (SSE2; batches 4 side by side in 3D, 2 otherwise)"
         }
@@ -745,6 +747,8 @@ pub fn main() {
             "f32x16 (AVX-512; batches 2 side by side)"
         } else if cfg!(target_feature = "avx") {
             "f32x8 (AVX; batches 4 side by side in 1D/2D, 2 in 3D/4D)"
+        } else if cfg!(feature = "runtime-dispatch") && std::is_x86_feature_detected!("avx2") {
+            "fills dispatched at run time to AVX2 (f32x8; batches 4 side by side in 1D/2D, 2 in 3D/4D)"
         } else {
             "f32x4 (SSE2; batches 4 side by side in 3D, 2 otherwise)"
         }
