@@ -132,7 +132,7 @@ fn batches(c: &mut Criterion) {
             (
                 "fill3 other source",
                 Box::new(move |o| {
-                    let other = if HashSource::DEFAULT == HashSource::Table {
+                    let other = if HashSource::default() == HashSource::Table {
                         HashSource::Compute
                     } else {
                         HashSource::Table
