@@ -73,21 +73,8 @@ mod batch_lanes {
 }
 
 #[cfg(not(any(target_arch = "x86_64", target_arch = "x86")))]
-mod batch_lanes {
-    use super::{BatchLanes, Dim, Widest};
-
-    impl BatchLanes for Dim<1> {
-        type L = Widest;
-    }
-    impl BatchLanes for Dim<2> {
-        type L = Widest;
-    }
-    impl BatchLanes for Dim<3> {
-        type L = Widest;
-    }
-    impl BatchLanes for Dim<4> {
-        type L = Widest;
-    }
+impl<const N: usize> BatchLanes for Dim<N> {
+    type L = Widest;
 }
 
 /// Where the lattice hash comes from. Both give identical bits; only speed differs.
