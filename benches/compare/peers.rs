@@ -101,9 +101,7 @@ fn bench<'a>(
     workload: &str,
     name: &'static str,
     api: &'static str,
-    _out: &mut Vec<f32>,
     lattice: Option<&'a dyn Fn(&[f32]) -> f32>,
-    _log: &mut dyn Write,
     f: impl FnMut(&mut [f32]) + 'a,
 ) -> Pending<'a> {
     Pending { workload: workload.to_string(), name, api, lattice, f: Box::new(f) }
@@ -409,17 +407,17 @@ pub fn main() {
         let mut out = vec![0.0f32; G2 * G2];
         let g = mnoise::Grid::new([0.0, 0.0], [STEP; 2], [G2, G2]);
         pend.push(if oct == 1 {
-            bench(&w, "mnoise", "fill_grid2", &mut out, lat2, &mut log, move |o| mnoise::fill_grid2(&g, o).unwrap())
+            bench(&w, "mnoise", "fill_grid2", lat2, move |o| mnoise::fill_grid2(&g, o).unwrap())
         } else {
-            bench(&w, "mnoise", "Fractal::fill_grid2", &mut out, lat2, &mut log, move |o| fr.fill_grid2(&g, o).unwrap())
+            bench(&w, "mnoise", "Fractal::fill_grid2", lat2, move |o| fr.fill_grid2(&g, o).unwrap())
         });
-        pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", &mut out, lat2, &mut log, move |o| {
+        pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", lat2, move |o| {
             qn_st_grid2(oct as usize, o)
         }));
-        pend.push(bench(&w, "quick-noise (runtime dispatch)", "Grid builder fill", &mut out, lat2, &mut log, move |o| {
+        pend.push(bench(&w, "quick-noise (runtime dispatch)", "Grid builder fill", lat2, move |o| {
             qn_dyn_grid2(oct as usize, o)
         }));
-        pend.push(bench(&w, "simdnoise (simplex!)", "NoiseBuilder generate", &mut out, None, &mut log, move |o| {
+        pend.push(bench(&w, "simdnoise (simplex!)", "NoiseBuilder generate", None, move |o| {
             let v = if oct == 1 {
                 simdnoise::NoiseBuilder::gradient_2d(G2, G2).with_freq(STEP).generate().0
             } else {
@@ -435,7 +433,7 @@ pub fn main() {
         }));
         {
             let n = fnl(STEP, oct);
-            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_2d", &mut out, lat2, &mut log, move |o| {
+            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_2d", lat2, move |o| {
                 for j in 0..G2 {
                     for i in 0..G2 {
                         o[i + G2 * j] = n.get_noise_2d(i as f32, j as f32);
@@ -445,7 +443,7 @@ pub fn main() {
         }
         pend.push(if oct == 1 {
             let n = NfPerlin.frequency(STEP);
-            bench(&w, "noise-functions", "loop sample2", &mut out, lat2, &mut log, move |o| {
+            bench(&w, "noise-functions", "loop sample2", lat2, move |o| {
                 for j in 0..G2 {
                     for i in 0..G2 {
                         o[i + G2 * j] = n.sample2([i as f32, j as f32]);
@@ -454,7 +452,7 @@ pub fn main() {
             })
         } else {
             let n = NfPerlin.fbm(oct, 0.5, 2.0).frequency(STEP);
-            bench(&w, "noise-functions", "loop sample2", &mut out, lat2, &mut log, move |o| {
+            bench(&w, "noise-functions", "loop sample2", lat2, move |o| {
                 for j in 0..G2 {
                     for i in 0..G2 {
                         o[i + G2 * j] = n.sample2([i as f32, j as f32]);
@@ -463,14 +461,14 @@ pub fn main() {
             })
         });
         let src: &dyn NoiseFn<f64, 2> = if oct == 1 { &nf_perlin } else { &nf_fbm };
-        pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, lat2, &mut log, move |o| {
+        pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", lat2, move |o| {
             for j in 0..G2 {
                 for i in 0..G2 {
                     o[i + G2 * j] = src.get([i as f64 / 16.0, j as f64 / 16.0]) as f32;
                 }
             }
         }));
-        pend.push(bench(&w, "noise", "PlaneMapBuilder::new_fn build", &mut out, lat2, &mut log, move |o| {
+        pend.push(bench(&w, "noise", "PlaneMapBuilder::new_fn build", lat2, move |o| {
             let m = noise::utils::PlaneMapBuilder::new_fn(|q: [f64; 2]| src.get(q))
                 .set_size(G2, G2)
                 .set_x_bounds(0.0, G2 as f64 / 16.0)
@@ -481,7 +479,7 @@ pub fn main() {
             }
         }));
         if oct == 1 {
-            pend.push(bench(&w, "mnoise::perlin::improved (z=0)", "loop noise3 (f64)", &mut out, lat2, &mut log, move |o| {
+            pend.push(bench(&w, "mnoise::perlin::improved (z=0)", "loop noise3 (f64)", lat2, move |o| {
                 for j in 0..G2 {
                     for i in 0..G2 {
                         o[i + G2 * j] = mnoise::perlin::improved::noise3(i as f64 / 16.0, j as f64 / 16.0, 0.0) as f32;
@@ -498,17 +496,17 @@ pub fn main() {
         let mut out = vec![0.0f32; G3 * G3 * G3];
         let g = mnoise::Grid::new([0.0; 3], [STEP; 3], [G3; 3]);
         pend.push(if oct == 1 {
-            bench(&w, "mnoise", "fill_grid3", &mut out, lat3, &mut log, move |o| mnoise::fill_grid3(&g, o).unwrap())
+            bench(&w, "mnoise", "fill_grid3", lat3, move |o| mnoise::fill_grid3(&g, o).unwrap())
         } else {
-            bench(&w, "mnoise", "Fractal::fill_grid3", &mut out, lat3, &mut log, move |o| fr.fill_grid3(&g, o).unwrap())
+            bench(&w, "mnoise", "Fractal::fill_grid3", lat3, move |o| fr.fill_grid3(&g, o).unwrap())
         });
-        pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", &mut out, lat3, &mut log, move |o| {
+        pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", lat3, move |o| {
             qn_st_grid3(oct as usize, o)
         }));
-        pend.push(bench(&w, "quick-noise (runtime dispatch)", "Grid builder fill", &mut out, lat3, &mut log, move |o| {
+        pend.push(bench(&w, "quick-noise (runtime dispatch)", "Grid builder fill", lat3, move |o| {
             qn_dyn_grid3(oct as usize, o)
         }));
-        pend.push(bench(&w, "simdnoise (simplex!)", "NoiseBuilder generate", &mut out, None, &mut log, move |o| {
+        pend.push(bench(&w, "simdnoise (simplex!)", "NoiseBuilder generate", None, move |o| {
             let v = if oct == 1 {
                 simdnoise::NoiseBuilder::gradient_3d(G3, G3, G3).with_freq(STEP).generate().0
             } else {
@@ -524,7 +522,7 @@ pub fn main() {
         }));
         {
             let n = fnl(STEP, oct);
-            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_3d", &mut out, lat3, &mut log, move |o| {
+            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_3d", lat3, move |o| {
                 for k in 0..G3 {
                     for j in 0..G3 {
                         for i in 0..G3 {
@@ -536,7 +534,7 @@ pub fn main() {
         }
         pend.push(if oct == 1 {
             let n = NfPerlin.frequency(STEP);
-            bench(&w, "noise-functions", "loop sample3", &mut out, lat3, &mut log, move |o| {
+            bench(&w, "noise-functions", "loop sample3", lat3, move |o| {
                 for k in 0..G3 {
                     for j in 0..G3 {
                         for i in 0..G3 {
@@ -547,7 +545,7 @@ pub fn main() {
             })
         } else {
             let n = NfPerlin.fbm(oct, 0.5, 2.0).frequency(STEP);
-            bench(&w, "noise-functions", "loop sample3", &mut out, lat3, &mut log, move |o| {
+            bench(&w, "noise-functions", "loop sample3", lat3, move |o| {
                 for k in 0..G3 {
                     for j in 0..G3 {
                         for i in 0..G3 {
@@ -558,7 +556,7 @@ pub fn main() {
             })
         });
         let src: &dyn NoiseFn<f64, 3> = if oct == 1 { &nf_perlin } else { &nf_fbm };
-        pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, lat3, &mut log, move |o| {
+        pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", lat3, move |o| {
             for k in 0..G3 {
                 for j in 0..G3 {
                     for i in 0..G3 {
@@ -569,7 +567,7 @@ pub fn main() {
             }
         }));
         if oct == 1 {
-            pend.push(bench(&w, "mnoise::perlin::improved", "loop noise3 (f64)", &mut out, lat3, &mut log, move |o| {
+            pend.push(bench(&w, "mnoise::perlin::improved", "loop noise3 (f64)", lat3, move |o| {
                 for k in 0..G3 {
                     for j in 0..G3 {
                         for i in 0..G3 {
@@ -595,62 +593,62 @@ pub fn main() {
             let w = format!("scat2 {nm} {tag}");
             let mut pend: Vec<Pending> = Vec::new();
             pend.push(if oct == 1 {
-                bench(&w, "mnoise", "fill2", &mut out, None, &mut log, move |o| mnoise::fill2(xs, ys, o).unwrap())
+                bench(&w, "mnoise", "fill2", None, move |o| mnoise::fill2(xs, ys, o).unwrap())
             } else {
-                bench(&w, "mnoise", "Fractal::fill2", &mut out, None, &mut log, move |o| fr.fill2(xs, ys, o).unwrap())
+                bench(&w, "mnoise", "Fractal::fill2", None, move |o| fr.fill2(xs, ys, o).unwrap())
             });
             if oct == 1 {
                 for (name, api, h) in [
                     ("mnoise (compute hash)", "fill2_with(Compute, ..)", mnoise::HashSource::Compute),
                     ("mnoise (table hash)", "fill2_with(Table, ..)", mnoise::HashSource::Table),
                 ] {
-                    pend.push(bench(&w, name, api, &mut out, None, &mut log, move |o| mnoise::fill2_with(h, xs, ys, o).unwrap()));
+                    pend.push(bench(&w, name, api, None, move |o| mnoise::fill2_with(h, xs, ys, o).unwrap()));
                 }
             }
             pend.push(if oct == 1 {
-                bench(&w, "mnoise (scalar loop)", "loop noise2", &mut out, None, &mut log, move |o| {
+                bench(&w, "mnoise (scalar loop)", "loop noise2", None, move |o| {
                     for i in 0..o.len() {
                         o[i] = mnoise::noise2(xs[i], ys[i]);
                     }
                 })
             } else {
-                bench(&w, "mnoise (scalar loop)", "loop Fractal::eval2", &mut out, None, &mut log, move |o| {
+                bench(&w, "mnoise (scalar loop)", "loop Fractal::eval2", None, move |o| {
                     for i in 0..o.len() {
                         o[i] = fr.eval2(xs[i], ys[i]);
                     }
                 })
             });
-            pend.push(bench(&w, "quick-noise (static)", "BatchNoise builder fill", &mut out, None, &mut log, move |o| {
+            pend.push(bench(&w, "quick-noise (static)", "BatchNoise builder fill", None, move |o| {
                 qn_st_batch2(oct as usize, xs, ys, o)
             }));
-            pend.push(bench(&w, "quick-noise (runtime dispatch)", "BatchNoise builder fill", &mut out, None, &mut log, move |o| {
+            pend.push(bench(&w, "quick-noise (runtime dispatch)", "BatchNoise builder fill", None, move |o| {
                 qn_dyn_batch2(oct as usize, xs, ys, o)
             }));
-            pend.push(bench(&w, "simdnoise (simplex!)", "avx2::simplex_2d/fbm_2d lanes", &mut out, None, &mut log, move |o| {
+            pend.push(bench(&w, "simdnoise (simplex!)", "avx2::simplex_2d/fbm_2d lanes", None, move |o| {
                 sn::batch2(oct as u8, xs, ys, o)
             }));
             let f = fnl(1.0, oct);
-            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_2d", &mut out, None, &mut log, move |o| {
+            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_2d", None, move |o| {
                 for i in 0..o.len() {
                     o[i] = f.get_noise_2d(xs[i], ys[i]);
                 }
             }));
             pend.push(if oct == 1 {
-                bench(&w, "noise-functions", "loop sample2", &mut out, None, &mut log, move |o| {
+                bench(&w, "noise-functions", "loop sample2", None, move |o| {
                     for i in 0..o.len() {
                         o[i] = NfPerlin.sample2([xs[i], ys[i]]);
                     }
                 })
             } else {
                 let f = NfPerlin.fbm(oct, 0.5, 2.0);
-                bench(&w, "noise-functions", "loop sample2", &mut out, None, &mut log, move |o| {
+                bench(&w, "noise-functions", "loop sample2", None, move |o| {
                     for i in 0..o.len() {
                         o[i] = f.sample2([xs[i], ys[i]]);
                     }
                 })
             });
             let src: &dyn NoiseFn<f64, 2> = if oct == 1 { &nf_perlin } else { &nf_fbm };
-            pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, None, &mut log, move |o| {
+            pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", None, move |o| {
                 for i in 0..o.len() {
                     o[i] = src.get([xs[i] as f64, ys[i] as f64]) as f32;
                 }
@@ -662,68 +660,68 @@ pub fn main() {
             let w = format!("scat3 {nm} {tag}");
             let mut pend: Vec<Pending> = Vec::new();
             pend.push(if oct == 1 {
-                bench(&w, "mnoise", "fill3", &mut out, None, &mut log, move |o| mnoise::fill3(xs, ys, zs, o).unwrap())
+                bench(&w, "mnoise", "fill3", None, move |o| mnoise::fill3(xs, ys, zs, o).unwrap())
             } else {
-                bench(&w, "mnoise", "Fractal::fill3", &mut out, None, &mut log, move |o| fr.fill3(xs, ys, zs, o).unwrap())
+                bench(&w, "mnoise", "Fractal::fill3", None, move |o| fr.fill3(xs, ys, zs, o).unwrap())
             });
             if oct == 1 {
                 for (name, api, h) in [
                     ("mnoise (compute hash)", "fill3_with(Compute, ..)", mnoise::HashSource::Compute),
                     ("mnoise (table hash)", "fill3_with(Table, ..)", mnoise::HashSource::Table),
                 ] {
-                    pend.push(bench(&w, name, api, &mut out, None, &mut log, move |o| mnoise::fill3_with(h, xs, ys, zs, o).unwrap()));
+                    pend.push(bench(&w, name, api, None, move |o| mnoise::fill3_with(h, xs, ys, zs, o).unwrap()));
                 }
             }
             pend.push(if oct == 1 {
-                bench(&w, "mnoise (scalar loop)", "loop noise3", &mut out, None, &mut log, move |o| {
+                bench(&w, "mnoise (scalar loop)", "loop noise3", None, move |o| {
                     for i in 0..o.len() {
                         o[i] = mnoise::noise3(xs[i], ys[i], zs[i]);
                     }
                 })
             } else {
-                bench(&w, "mnoise (scalar loop)", "loop Fractal::eval3", &mut out, None, &mut log, move |o| {
+                bench(&w, "mnoise (scalar loop)", "loop Fractal::eval3", None, move |o| {
                     for i in 0..o.len() {
                         o[i] = fr.eval3(xs[i], ys[i], zs[i]);
                     }
                 })
             });
-            pend.push(bench(&w, "quick-noise (static)", "BatchNoise builder fill", &mut out, None, &mut log, move |o| {
+            pend.push(bench(&w, "quick-noise (static)", "BatchNoise builder fill", None, move |o| {
                 qn_st_batch3(oct as usize, xs, ys, zs, o)
             }));
-            pend.push(bench(&w, "quick-noise (runtime dispatch)", "BatchNoise builder fill", &mut out, None, &mut log, move |o| {
+            pend.push(bench(&w, "quick-noise (runtime dispatch)", "BatchNoise builder fill", None, move |o| {
                 qn_dyn_batch3(oct as usize, xs, ys, zs, o)
             }));
-            pend.push(bench(&w, "simdnoise (simplex!)", "avx2::simplex_3d/fbm_3d lanes", &mut out, None, &mut log, move |o| {
+            pend.push(bench(&w, "simdnoise (simplex!)", "avx2::simplex_3d/fbm_3d lanes", None, move |o| {
                 sn::batch3(oct as u8, xs, ys, zs, o)
             }));
             let f = fnl(1.0, oct);
-            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_3d", &mut out, None, &mut log, move |o| {
+            pend.push(bench(&w, "fastnoise-lite", "loop get_noise_3d", None, move |o| {
                 for i in 0..o.len() {
                     o[i] = f.get_noise_3d(xs[i], ys[i], zs[i]);
                 }
             }));
             pend.push(if oct == 1 {
-                bench(&w, "noise-functions", "loop sample3", &mut out, None, &mut log, move |o| {
+                bench(&w, "noise-functions", "loop sample3", None, move |o| {
                     for i in 0..o.len() {
                         o[i] = NfPerlin.sample3([xs[i], ys[i], zs[i]]);
                     }
                 })
             } else {
                 let f = NfPerlin.fbm(oct, 0.5, 2.0);
-                bench(&w, "noise-functions", "loop sample3", &mut out, None, &mut log, move |o| {
+                bench(&w, "noise-functions", "loop sample3", None, move |o| {
                     for i in 0..o.len() {
                         o[i] = f.sample3([xs[i], ys[i], zs[i]]);
                     }
                 })
             });
             let src: &dyn NoiseFn<f64, 3> = if oct == 1 { &nf_perlin } else { &nf_fbm };
-            pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", &mut out, None, &mut log, move |o| {
+            pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", None, move |o| {
                 for i in 0..o.len() {
                     o[i] = src.get([xs[i] as f64, ys[i] as f64, zs[i] as f64]) as f32;
                 }
             }));
             if oct == 1 {
-                pend.push(bench(&w, "mnoise::perlin::improved", "loop noise3 (f64)", &mut out, None, &mut log, move |o| {
+                pend.push(bench(&w, "mnoise::perlin::improved", "loop noise3 (f64)", None, move |o| {
                     for i in 0..o.len() {
                         o[i] = mnoise::perlin::improved::noise3(xs[i] as f64, ys[i] as f64, zs[i] as f64) as f32;
                     }
