@@ -20,7 +20,7 @@ pub(crate) struct Dim<const N: usize>;
 
 /// The lanes the batch fills of a dimension use: `Widest` vectors side by side
 /// ([`Pair`]), so that the hash chains of independent vectors overlap. On one vector the
-/// kernel is latency-bound on x86 (measured with `cargo bench --bench compare`, x86-64-v3:
+/// kernel is latency-bound on x86 (measured with `cd compare && cargo bench`, x86-64-v3:
 /// 3D points 6.7 ns/sample on one `f32x8`, 5.0 on two, 5.3 on four; 2D 2.9, 2.8, 2.2).
 /// Targets without x86 vectors keep one vector (their lanes are arrays, or unmeasured).
 #[cfg(not(all(
@@ -80,7 +80,7 @@ impl<const N: usize> BatchLanes for Dim<N> {
 /// Where the lattice hash comes from. Both give identical bits; only speed differs.
 ///
 /// The default is the one measured faster for the batch fills on the build's lanes
-/// (`cargo bench --bench compare`, its `compute hash` and `table hash` rows): `Table` on
+/// (`cd compare && cargo bench`, its `compute hash` and `table hash` rows): `Table` on
 /// 4-lane builds (SSE2: 2D about 14% faster, 3D about 4% slower), `Compute` with AVX and
 /// AVX-512 (2D 12 to 25% and 3D 35 to 40% faster), since a table read costs one scalar load
 /// per lane. Grid fills hash once per cell, so there the choice does not matter (equal

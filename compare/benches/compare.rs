@@ -1,5 +1,5 @@
 //! Question 3: mnoise against the noise crates people use, on the same points, measured in
-//! one run with the same RUSTFLAGS: `cargo bench --bench compare`. Prints a table of
+//! one run with the same RUSTFLAGS: `cd compare && cargo bench`. Prints a table of
 //! ns/sample with the ratio of each peer to mnoise, the CPU and the RUSTFLAGS.
 //!
 //! A plain timing harness: per workload, 9 rounds that each run every implementation once
@@ -14,7 +14,7 @@
 #[cfg(target_arch = "x86_64")]
 #[allow(clippy::all, clippy::incompatible_msrv)]
 mod peers {
-    include!("compare/peers.rs");
+    include!("peers.rs");
 }
 
 #[cfg(target_arch = "x86_64")]
