@@ -35,8 +35,12 @@ fn run(c: &mut Criterion, group: &str, want: &[f32], variants: Vec<Variant>) {
 
 fn grids(c: &mut Criterion) {
     let step = 1.0 / 16.0;
-    let g2 = Grid::new([0.25, -3.5], [step; 2], [512, 512]);
-    let g3 = Grid::new([0.25, -3.5, 7.0], [step; 3], [64, 64, 64]);
+    let g2 = Grid::new([512, 512])
+        .with_step([step; 2])
+        .with_origin([0.25, -3.5]);
+    let g3 = Grid::new([64, 64, 64])
+        .with_step([step; 3])
+        .with_origin([0.25, -3.5, 7.0]);
     let coords2: [Vec<f32>; 2] = std::array::from_fn(|k| {
         (0..512 * 512)
             .map(|i| g2.coord(k, [i % 512, i / 512][k]))

@@ -127,7 +127,9 @@ fn measured(case: &str, p: &Points, out: &mut [f32]) -> usize {
             if grid.starts_with("512x512") {
                 mnoise::fill_grid2_with(
                     h,
-                    &Grid::new([0.25, -3.5], [1.0 / 16.0; 2], [512, 512]),
+                    &Grid::new([512, 512])
+                        .with_step([1.0 / 16.0; 2])
+                        .with_origin([0.25, -3.5]),
                     &mut out[..512 * 512],
                 )
                 .unwrap();
@@ -135,7 +137,9 @@ fn measured(case: &str, p: &Points, out: &mut [f32]) -> usize {
             } else {
                 mnoise::fill_grid3_with(
                     h,
-                    &Grid::new([0.25, -3.5, 7.0], [1.0 / 16.0; 3], [64, 64, 64]),
+                    &Grid::new([64, 64, 64])
+                        .with_step([1.0 / 16.0; 3])
+                        .with_origin([0.25, -3.5, 7.0]),
                     &mut out[..64 * 64 * 64],
                 )
                 .unwrap();

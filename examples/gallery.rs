@@ -85,11 +85,9 @@ fn main() {
     written.push(save(&dir, "comparison.png", w, SIZE, &px));
 
     // A 2D slice of 3D noise, filled as a grid (bit-identical to noise3 per pixel).
-    let grid = Grid::new(
-        [0.0, 0.0, 7.3],
-        [span / SIZE as f32, span / SIZE as f32, 0.0],
-        [SIZE, SIZE, 1],
-    );
+    let grid = Grid::new([SIZE, SIZE, 1])
+        .with_step([span / SIZE as f32, span / SIZE as f32, 0.0])
+        .with_origin([0.0, 0.0, 7.3]);
     let mut out = vec![0.0; SIZE * SIZE];
     mnoise::fill_grid3(&grid, &mut out).expect("grid size");
     let px: Vec<[u8; 3]> = out.iter().map(|&v| gray(0.5 + v / 3.0)).collect();
@@ -256,7 +254,9 @@ fn throughput() {
             (
                 time(&mut || {
                     mnoise::fill_grid2(
-                        &Grid::new([0.5, 0.5], [1.0 / 16.0; 2], [256, 256]),
+                        &Grid::new([256, 256])
+                            .with_step([1.0 / 16.0; 2])
+                            .with_origin([0.5, 0.5]),
                         &mut out,
                     )
                     .unwrap();
@@ -264,7 +264,9 @@ fn throughput() {
                 }),
                 time(&mut || {
                     mnoise::fill_grid3(
-                        &Grid::new([0.5; 3], [1.0 / 16.0; 3], [64, 32, 32]),
+                        &Grid::new([64, 32, 32])
+                            .with_step([1.0 / 16.0; 3])
+                            .with_origin([0.5; 3]),
                         &mut out,
                     )
                     .unwrap();

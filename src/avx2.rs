@@ -279,9 +279,9 @@ macro_rules! on_avx2 {
 
 on_avx2! {
     /// The batch fill of `noise` on AVX2.
-    fn try_noise_points / noise_points_avx2<N>(hash: HashSource, inputs: [&[f32]; N], out: &mut [f32])
+    fn try_noise_points / noise_points_avx2<N>(hash: HashSource, off: [u32; 4], inputs: [&[f32]; N], out: &mut [f32])
         where Avx2Lanes;
-    L => crate::fill::noise_points::<L<N>, N>(hash, inputs, out)
+    L => crate::fill::noise_points::<L<N>, N>(hash, off, inputs, out)
 }
 
 on_avx2! {
@@ -305,9 +305,9 @@ where
 
 on_avx2! {
     /// The grid fill of `noise` on AVX2.
-    fn try_noise_grid / noise_grid_avx2<N>(hash: HashSource, grid: &Grid<N>, out: &mut [f32])
+    fn try_noise_grid / noise_grid_avx2<N>(hash: HashSource, off: [u32; 4], grid: &Grid<N>, out: &mut [f32])
         where Avx2Grid;
-    L => crate::grid::noise_grid::<L<N>, N>(hash, grid, out)
+    L => crate::grid::noise_grid::<L<N>, N>(hash, off, grid, out)
 }
 
 on_avx2! {

@@ -90,6 +90,7 @@ impl<const N: usize> BatchLanes for Dim<N> {
 /// the fills on AVX2 when the CPU has it, and then `HashSource::default()` is `Compute`;
 /// [`HashSource::DEFAULT`] is the build's own choice, fixed at compile time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum HashSource {
     /// Computed in the lanes (`v*v mod 61` in exact `f32` arithmetic); no memory reads.
     Compute,
@@ -101,6 +102,7 @@ pub enum HashSource {
 ///
 /// Returned instead of truncating or reading out of bounds; nothing is written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct LengthMismatch {
     /// The function that refused.
     pub function: &'static str,
@@ -184,13 +186,26 @@ pub(crate) trait PointField<L, const N: usize> {
     fn eval(&self, p: [L; N]) -> L;
 }
 
-/// The noise itself, with hash strategy `S`.
-pub(crate) struct NoiseField<S>(core::marker::PhantomData<S>);
+/// The noise itself, with hash strategy `S` and a seed's lattice offsets.
+pub(crate) struct NoiseField<S> {
+    off: [u32; 4],
+    strategy: core::marker::PhantomData<S>,
+}
+
+impl<S> NoiseField<S> {
+    #[inline(always)]
+    pub(crate) fn new(off: [u32; 4]) -> Self {
+        NoiseField {
+            off,
+            strategy: core::marker::PhantomData,
+        }
+    }
+}
 
 impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N> for NoiseField<S> {
     #[inline(always)]
     fn eval(&self, p: [L; N]) -> L {
-        kernel::noise::<L, S, N>(p)
+        kernel::noise::<L, S, N>(p, &self.off)
     }
 }
 
@@ -229,11 +244,13 @@ pub(crate) fn fill_points<L: Lane, const N: usize>(
     }
 }
 
-/// `noise` of dimension `N` at every point of the inputs, with the chosen hash source.
+/// `noise` of dimension `N` at every point of the inputs, with the chosen hash source and
+/// a seed's lattice offsets.
 #[inline(always)]
 pub(crate) fn fill_noise<const N: usize>(
     function: &'static str,
     hash: HashSource,
+    off: [u32; 4],
     inputs: [&[f32]; N],
     out: &mut [f32],
 ) -> Result<(), LengthMismatch>
@@ -246,10 +263,10 @@ where
         target_arch = "x86_64",
         not(target_feature = "avx2")
     ))]
-    if crate::avx2::try_noise_points(hash, inputs, out) {
+    if crate::avx2::try_noise_points(hash, off, inputs, out) {
         return Ok(());
     }
-    noise_points::<<Dim<N> as BatchLanes>::L, N>(hash, inputs, out);
+    noise_points::<<Dim<N> as BatchLanes>::L, N>(hash, off, inputs, out);
     Ok(())
 }
 
@@ -257,18 +274,13 @@ where
 #[inline(always)]
 pub(crate) fn noise_points<L: Lane, const N: usize>(
     hash: HashSource,
+    off: [u32; 4],
     inputs: [&[f32]; N],
     out: &mut [f32],
 ) {
     match hash {
-        HashSource::Compute => fill_points::<L, N>(
-            inputs,
-            out,
-            &NoiseField::<Compute>(core::marker::PhantomData),
-        ),
-        HashSource::Table => {
-            fill_points::<L, N>(inputs, out, &NoiseField::<Table>(core::marker::PhantomData))
-        }
+        HashSource::Compute => fill_points::<L, N>(inputs, out, &NoiseField::<Compute>::new(off)),
+        HashSource::Table => fill_points::<L, N>(inputs, out, &NoiseField::<Table>::new(off)),
     }
 }
 
@@ -282,7 +294,7 @@ macro_rules! fill_fns {
         /// including 0), else nothing is written and [`LengthMismatch`] names the lengths.
         #[inline]
         pub fn $fill($($x: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-            fill_noise(stringify!($fill), HashSource::default(), [$($x),+], out)
+            fill_noise(stringify!($fill), HashSource::default(), [0; 4], [$($x),+], out)
         }
 
         #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
@@ -292,7 +304,7 @@ macro_rules! fill_fns {
             $($x: &[f32],)+
             out: &mut [f32],
         ) -> Result<(), LengthMismatch> {
-            fill_noise(stringify!($with), hash, [$($x),+], out)
+            fill_noise(stringify!($with), hash, [0; 4], [$($x),+], out)
         }
     )*};
 }

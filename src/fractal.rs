@@ -4,6 +4,7 @@ use crate::fill::{
     BatchLanes, Dim, HashSource, LengthMismatch, PointField, Widest, check_lengths, fill_points,
 };
 use crate::grid::{Emit, Grid, GridMismatch, GridScratch, grid_engine};
+use crate::hash::offsets;
 use crate::kernel::{self, Compute, Table};
 use crate::lane::Lane;
 
@@ -12,6 +13,7 @@ pub const MAX_OCTAVES: u32 = 32;
 
 /// What a [`Fractal`] sums.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum FractalKind {
     /// Fractional Brownian motion: `sum amp * n`, normalized to `[-1, 1]`.
     #[default]
@@ -43,6 +45,7 @@ pub enum FractalKind {
 /// coordinate whose product with an octave's frequency overflows. `octaves == 0` gives 0;
 /// octaves above [`MAX_OCTAVES`] count as that many.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct Fractal {
     /// What to sum.
     pub kind: FractalKind,
@@ -54,6 +57,9 @@ pub struct Fractal {
     pub gain: f32,
     /// Where the lattice hash comes from; no effect on the values.
     pub hash: HashSource,
+    /// The seed of every octave (the same lattice offsets in each; 0 is the unseeded
+    /// noise). See [`ModifiedNoise`](crate::ModifiedNoise) for what a seed is.
+    pub seed: u32,
 }
 
 impl Default for Fractal {
@@ -64,37 +70,40 @@ impl Default for Fractal {
 }
 
 impl Fractal {
-    /// fBm with `octaves` octaves, lacunarity 2, gain 0.5.
+    /// A sum of `kind` with `octaves` octaves, lacunarity 2, gain 0.5, the computed hash,
+    /// seed 0.
     #[inline]
     #[must_use]
-    pub const fn fbm(octaves: u32) -> Self {
+    pub const fn new(kind: FractalKind, octaves: u32) -> Self {
         Fractal {
-            kind: FractalKind::Fbm,
+            kind,
             octaves,
             lacunarity: 2.0,
             gain: 0.5,
             hash: HashSource::Compute,
+            seed: 0,
         }
+    }
+
+    /// fBm with `octaves` octaves, lacunarity 2, gain 0.5.
+    #[inline]
+    #[must_use]
+    pub const fn fbm(octaves: u32) -> Self {
+        Fractal::new(FractalKind::Fbm, octaves)
     }
 
     /// Turbulence with `octaves` octaves, lacunarity 2, gain 0.5.
     #[inline]
     #[must_use]
     pub const fn turbulence(octaves: u32) -> Self {
-        Fractal {
-            kind: FractalKind::Turbulence,
-            ..Fractal::fbm(octaves)
-        }
+        Fractal::new(FractalKind::Turbulence, octaves)
     }
 
     /// Ridged noise with `octaves` octaves, lacunarity 2, gain 0.5.
     #[inline]
     #[must_use]
     pub const fn ridged(octaves: u32) -> Self {
-        Fractal {
-            kind: FractalKind::Ridged,
-            ..Fractal::fbm(octaves)
-        }
+        Fractal::new(FractalKind::Ridged, octaves)
     }
 
     /// The same with another lacunarity.
@@ -116,6 +125,13 @@ impl Fractal {
     #[must_use]
     pub const fn with_hash(self, hash: HashSource) -> Self {
         Fractal { hash, ..self }
+    }
+
+    /// The same with another seed.
+    #[inline]
+    #[must_use]
+    pub const fn with_seed(self, seed: u32) -> Self {
+        Fractal { seed, ..self }
     }
 
     /// `(freq_o, amp_o)` for each octave, by the recurrence of the type's docs.
@@ -173,6 +189,7 @@ fn term<L: Lane, const N: usize>(kind: FractalKind, n: L) -> L {
 struct FractalField<'a, S> {
     f: &'a Fractal,
     scale: (f32, f32),
+    off: [u32; 4],
     strategy: core::marker::PhantomData<S>,
 }
 
@@ -182,6 +199,7 @@ impl<'a, S> FractalField<'a, S> {
         FractalField {
             f,
             scale,
+            off: offsets(f.seed),
             strategy: core::marker::PhantomData,
         }
     }
@@ -190,7 +208,7 @@ impl<'a, S> FractalField<'a, S> {
 impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N> for FractalField<'_, S> {
     #[inline(always)]
     fn eval(&self, p: [L; N]) -> L {
-        eval::<L, S, N>(self.f, self.scale, p)
+        eval::<L, S, N>(self.f, self.scale, &self.off, p)
     }
 }
 
@@ -221,6 +239,7 @@ fn finish<L: Lane>(norm: f32, lo: f32, sum: L) -> L {
 fn eval<L: Lane, S: kernel::Strategy, const N: usize>(
     f: &Fractal,
     (norm, lo): (f32, f32),
+    off: &[u32; 4],
     p: [L; N],
 ) -> L {
     let mut sum = L::splat(0.0);
@@ -229,7 +248,7 @@ fn eval<L: Lane, S: kernel::Strategy, const N: usize>(
         for c in &mut q {
             *c = *c * L::splat(freq);
         }
-        let n = kernel::noise::<L, S, N>(q);
+        let n = kernel::noise::<L, S, N>(q, off);
         sum = sum + L::splat(amp) * term::<L, N>(f.kind, n);
     }
     finish(norm, lo, sum)
@@ -237,9 +256,10 @@ fn eval<L: Lane, S: kernel::Strategy, const N: usize>(
 
 #[inline(always)]
 fn eval_with<L: Lane, const N: usize>(f: &Fractal, p: [L; N]) -> L {
+    let off = offsets(f.seed);
     match f.hash {
-        HashSource::Compute => eval::<L, Compute, N>(f, f.scale(N), p),
-        HashSource::Table => eval::<L, Table, N>(f, f.scale(N), p),
+        HashSource::Compute => eval::<L, Compute, N>(f, f.scale(N), &off, p),
+        HashSource::Table => eval::<L, Table, N>(f, f.scale(N), &off, p),
     }
 }
 
@@ -315,6 +335,7 @@ where
     Dim<N>: GridScratch,
 {
     let kind = f.kind;
+    let off = offsets(f.seed);
     out.fill(0.0);
     for (freq, amp) in f.octave_params() {
         // The coordinate of an octave is the sample's coordinate times its frequency,
@@ -322,8 +343,8 @@ where
         let coord = |k, t| grid.coord(k, t) * freq;
         let emit = Accumulate::<N> { amp, kind };
         match f.hash {
-            HashSource::Compute => grid_engine::<L, Compute, N>(grid.size, out, coord, &emit),
-            HashSource::Table => grid_engine::<L, Table, N>(grid.size, out, coord, &emit),
+            HashSource::Compute => grid_engine::<L, Compute, N>(grid.size, off, out, coord, &emit),
+            HashSource::Table => grid_engine::<L, Table, N>(grid.size, off, out, coord, &emit),
         }
     }
     let (norm, lo) = f.scale(N);

@@ -26,6 +26,7 @@ use crate::lane::{Lane, MAX_LANES};
 /// Samples are stored with axis 0 (x) fastest: sample `(t0, t1, t2, t3)` is at
 /// `out[t0 + size[0] * (t1 + size[1] * (t2 + size[2] * t3))]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct Grid<const N: usize> {
     /// The coordinate of global index 0 on each axis.
     pub origin: [f32; N],
@@ -38,16 +39,39 @@ pub struct Grid<const N: usize> {
 }
 
 impl<const N: usize> Grid<N> {
-    /// A grid of `size` samples starting at global index 0.
+    /// A grid of `size` samples at the integer coordinates `0, 1, .., size[k] - 1` on each
+    /// axis (origin 0, step 1, starting at global index 0); set the spacing and the
+    /// position with [`with_step`](Self::with_step) and [`with_origin`](Self::with_origin).
+    ///
+    /// ```
+    /// let grid = mnoise::Grid::new([256, 128]).with_step([1.0 / 16.0; 2]).with_origin([-8.0, 0.5]);
+    /// assert_eq!(grid.coord(0, 16), -7.0);
+    /// assert_eq!(grid.coord(1, 0), 0.5);
+    /// ```
     #[inline]
     #[must_use]
-    pub const fn new(origin: [f32; N], step: [f32; N], size: [usize; N]) -> Self {
+    pub const fn new(size: [usize; N]) -> Self {
         Grid {
-            origin,
-            step,
+            origin: [0.0; N],
+            step: [1.0; N],
             start: [0; N],
             size,
         }
+    }
+
+    /// The same grid with another spacing of samples per axis (any value, also negative or
+    /// zero).
+    #[inline]
+    #[must_use]
+    pub const fn with_step(self, step: [f32; N]) -> Self {
+        Grid { step, ..self }
+    }
+
+    /// The same grid with another coordinate of global index 0 per axis.
+    #[inline]
+    #[must_use]
+    pub const fn with_origin(self, origin: [f32; N]) -> Self {
+        Grid { origin, ..self }
     }
 
     /// The same grid restricted to the tile of `size` samples that starts at local index
@@ -112,6 +136,7 @@ impl<const N: usize> Grid<N> {
 ///
 /// Returned instead of writing part of the grid; nothing is written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct GridMismatch {
     /// The function that refused.
     pub function: &'static str,
@@ -274,10 +299,12 @@ impl<L> Emit<L> for Store {
 }
 
 /// The grid engine. For every sample, `emit.emit(noise, old)` gives the value stored over
-/// the `old` value of `out` (the noise at coordinate `coord(k, t)` on each axis `k`).
+/// the `old` value of `out` (the noise at coordinate `coord(k, t)` on each axis `k`, with
+/// the lattice offsets `off` of a seed).
 #[inline(always)]
 pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
     size: [usize; N],
+    off: [u32; 4],
     out: &mut [f32],
     coord: impl Fn(usize, usize) -> f32,
     emit: &impl Emit<L>,
@@ -316,7 +343,7 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
             let mut i = [0f32; MAX_LANES];
             a.i.store(&mut i);
             for (d, s) in ix[v..].iter_mut().zip(&i[..lanes]) {
-                *d = *s as u32;
+                *d = (*s as u32 + off[0]) % PERIOD;
             }
             v += lanes;
         }
@@ -336,7 +363,7 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
                     s: L::splat(a.s),
                     i: zero,
                 };
-                idx[k] = a.i as u32;
+                idx[k] = (a.i as u32 + off[k]) % PERIOD;
             }
             // The y index of the 2D cell of each slab (H3 = H2(x, (y + P(z)) mod 61), ...);
             // a slab's scratch words are refreshed only when it moves to another cell.
@@ -412,6 +439,7 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
 pub(crate) fn fill_grid_noise<const N: usize>(
     function: &'static str,
     hash: HashSource,
+    off: [u32; 4],
     grid: &Grid<N>,
     out: &mut [f32],
 ) -> Result<(), GridMismatch>
@@ -424,23 +452,29 @@ where
         target_arch = "x86_64",
         not(target_feature = "avx2")
     ))]
-    if crate::avx2::try_noise_grid(hash, grid, out) {
+    if crate::avx2::try_noise_grid(hash, off, grid, out) {
         return Ok(());
     }
-    noise_grid::<Widest, N>(hash, grid, out);
+    noise_grid::<Widest, N>(hash, off, grid, out);
     Ok(())
 }
 
 /// The grid fill of `noise` on lanes `L`. Lengths must have been checked.
 #[inline(always)]
-pub(crate) fn noise_grid<L: Lane, const N: usize>(hash: HashSource, grid: &Grid<N>, out: &mut [f32])
-where
+pub(crate) fn noise_grid<L: Lane, const N: usize>(
+    hash: HashSource,
+    off: [u32; 4],
+    grid: &Grid<N>,
+    out: &mut [f32],
+) where
     Dim<N>: GridScratch,
 {
     let coord = |k, t| grid.coord(k, t);
     match hash {
-        HashSource::Compute => grid_engine::<L, kernel::Compute, N>(grid.size, out, coord, &Store),
-        HashSource::Table => grid_engine::<L, kernel::Table, N>(grid.size, out, coord, &Store),
+        HashSource::Compute => {
+            grid_engine::<L, kernel::Compute, N>(grid.size, off, out, coord, &Store)
+        }
+        HashSource::Table => grid_engine::<L, kernel::Table, N>(grid.size, off, out, coord, &Store),
     }
 }
 
@@ -454,13 +488,13 @@ macro_rules! grid_fns {
         /// [`GridMismatch`] says what was expected.
         #[inline]
         pub fn $fill(grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
-            fill_grid_noise(stringify!($fill), HashSource::default(), grid, out)
+            fill_grid_noise(stringify!($fill), HashSource::default(), [0; 4], grid, out)
         }
 
         #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
         #[inline]
         pub fn $with(hash: HashSource, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
-            fill_grid_noise(stringify!($with), hash, grid, out)
+            fill_grid_noise(stringify!($with), hash, [0; 4], grid, out)
         }
     )*};
 }

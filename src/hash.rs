@@ -18,6 +18,31 @@ pub const fn hash2(x: u32, y: u32) -> u32 {
     perm(x + perm(y))
 }
 
+/// `lowbias32`, the seed mix of SPEC.md section 6: a bijection of `u32` with `mix32(0) = 0`.
+#[inline]
+#[must_use]
+pub(crate) const fn mix32(mut s: u32) -> u32 {
+    s ^= s >> 16;
+    s = s.wrapping_mul(0x7feb_352d);
+    s ^= s >> 15;
+    s = s.wrapping_mul(0x846c_a68b);
+    s ^ (s >> 16)
+}
+
+/// The lattice offsets of seed `seed` on the axes x, y, z, w: digit `k` of `mix32(seed)`
+/// in base 61, each in `0..61`. Seed 0 gives no offset.
+#[inline]
+#[must_use]
+pub(crate) const fn offsets(seed: u32) -> [u32; 4] {
+    let m = mix32(seed);
+    [
+        m % PERIOD,
+        (m / PERIOD) % PERIOD,
+        (m / (PERIOD * PERIOD)) % PERIOD,
+        (m / (PERIOD * PERIOD * PERIOD)) % PERIOD,
+    ]
+}
+
 /// Number of entries of [`CELLS`]: one per 2D lattice cell of one period.
 pub(crate) const CELL_COUNT: usize = (PERIOD * PERIOD) as usize;
 
@@ -100,6 +125,28 @@ mod tests {
                     assert_eq!((e >> (4 * c)) & 0xF, h & 0xF, "cell ({x}, {y}) corner {c}");
                 }
             }
+        }
+    }
+
+    /// lowbias32 on known values (the constants of Chris Wellons' hash prospector), and
+    /// the offsets as base-61 digits.
+    #[test]
+    fn seed_mix_and_offsets() {
+        assert_eq!(mix32(0), 0);
+        assert_eq!(offsets(0), [0; 4]);
+        for s in [1u32, 2, 60, 61, 0xdead_beef, u32::MAX] {
+            let mut m = s;
+            m ^= m >> 16;
+            m = m.wrapping_mul(0x7feb_352d);
+            m ^= m >> 15;
+            m = m.wrapping_mul(0x846c_a68b);
+            m ^= m >> 16;
+            assert_eq!(mix32(s), m);
+            let o = offsets(s);
+            let back = u64::from(o[0])
+                + 61 * (u64::from(o[1]) + 61 * (u64::from(o[2]) + 61 * u64::from(o[3])));
+            assert_eq!(back, u64::from(m) % (61u64 * 61 * 61 * 61), "seed {s}");
+            assert!(o.iter().all(|&d| d < 61));
         }
     }
 

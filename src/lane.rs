@@ -17,9 +17,10 @@ pub(crate) const SIGN: u32 = 0x8000_0000;
 pub(crate) const MAX_LANES: usize = 32;
 
 /// A vector of `f32` lanes (width 1, 4 or 8) and its `u32` companion.
-pub(crate) trait Lane:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self>
-{
+///
+/// `pub` only so that the public, sealed [`Lanes`](crate::Lanes) can name it as its
+/// supertrait: this module is private, so no one outside the crate can name or implement it.
+pub trait Lane: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> {
     /// The unsigned integer lanes of the same width (bit patterns, table entries).
     type Bits: Copy;
 

@@ -51,7 +51,7 @@
 //! scalar reference's bits:
 //!
 //! ```
-//! let grid = mnoise::Grid::new([0.0, 0.0], [1.0 / 16.0; 2], [64, 64]);
+//! let grid = mnoise::Grid::new([64, 64]).with_step([1.0 / 16.0; 2]).with_origin([0.0, 0.0]);
 //! let mut img = [0.0f32; 64 * 64];
 //! mnoise::fill_grid2(&grid, &mut img).unwrap();
 //! assert_eq!(img[65].to_bits(), mnoise::noise2(1.0 / 16.0, 1.0 / 16.0).to_bits());
@@ -124,6 +124,7 @@ mod grid;
 mod hash;
 mod kernel;
 mod lane;
+mod modified;
 pub mod perlin;
 pub mod shaders;
 
@@ -138,6 +139,7 @@ pub use grid::{
 };
 
 pub use hash::PERIOD;
+pub use modified::{Lanes, ModifiedNoise};
 
 /// Generates the twelve public functions of one hash strategy.
 macro_rules! strategy_fns {
@@ -163,7 +165,7 @@ macro_rules! strategy_fns {
         #[inline]
         #[must_use]
         pub fn $name($($arg: $L),+) -> $L {
-            $crate::kernel::noise::<$L, $S, { [$(stringify!($arg)),+].len() }>([$($arg),+])
+            $crate::kernel::noise::<$L, $S, { [$(stringify!($arg)),+].len() }>([$($arg),+], &[0; 4])
         }
     };
 }

@@ -169,7 +169,7 @@ fn check_grid<const N: usize>(g: &Grid<N>, what: &str) {
 }
 
 fn random_grid<const N: usize>(rng: &mut Rng, max: usize) -> Grid<N> {
-    let mut g = Grid::new([0.0; N], [0.0; N], [1; N]);
+    let mut g = Grid::new([1; N]).with_step([0.0; N]).with_origin([0.0; N]);
     for k in 0..N {
         g.origin[k] = match rng.next_u64() % 4 {
             0 => 0.0,
@@ -202,13 +202,17 @@ fn grid_fills_match_the_reference() {
     // Widths around the column block and lane widths; edge coordinates.
     for w in [1usize, 7, 8, 9, 15, 16, 17, 31, 32, 33, 63, 64, 65, 129] {
         check_grid(
-            &Grid::new([0.3, -2.0], [1.0 / 16.0, 0.25], [w, 3]),
+            &Grid::new([w, 3])
+                .with_step([1.0 / 16.0, 0.25])
+                .with_origin([0.3, -2.0]),
             "widths",
         );
     }
     for &e in &edge_values() {
         check_grid(
-            &Grid::new([e, 0.5, -3.0], [0.5, e, 0.0], [9, 3, 2]),
+            &Grid::new([9, 3, 2])
+                .with_step([0.5, e, 0.0])
+                .with_origin([e, 0.5, -3.0]),
             "edges",
         );
     }
@@ -216,11 +220,9 @@ fn grid_fills_match_the_reference() {
 
 #[test]
 fn tiles_stitch_without_seams() {
-    let whole = Grid::new(
-        [-3.1, 17.25, 0.5],
-        [1.0 / 16.0, 1.0 / 16.0, 0.3],
-        [100, 37, 5],
-    );
+    let whole = Grid::new([100, 37, 5])
+        .with_step([1.0 / 16.0, 1.0 / 16.0, 0.3])
+        .with_origin([-3.1, 17.25, 0.5]);
     let mut full = vec![0.0; whole.len().unwrap()];
     mnoise::fill_grid3(&whole, &mut full).unwrap();
     for (tx, ty, tz) in [
@@ -263,7 +265,9 @@ fn tiles_stitch_without_seams() {
 
 #[test]
 fn grid_size_mismatch_is_refused() {
-    let g = Grid::new([0.0; 3], [1.0; 3], [4, 5, 6]);
+    let g = Grid::new([4, 5, 6])
+        .with_step([1.0; 3])
+        .with_origin([0.0; 3]);
     let mut out = vec![1.0f32; 100];
     let e = mnoise::fill_grid3(&g, &mut out).unwrap_err();
     assert_eq!(
@@ -271,8 +275,10 @@ fn grid_size_mismatch_is_refused() {
         "mnoise::fill_grid3: a grid of 4 x 5 x 6 = 120 samples needs an output of that length, got 100"
     );
     assert!(out.iter().all(|&v| v == 1.0));
-    let huge = Grid::new([0.0; 2], [1.0; 2], [usize::MAX, 2]);
+    let huge = Grid::new([usize::MAX, 2])
+        .with_step([1.0; 2])
+        .with_origin([0.0; 2]);
     assert!(mnoise::fill_grid2(&huge, &mut out).is_err());
-    let empty = Grid::new([0.0; 2], [1.0; 2], [0, 5]);
+    let empty = Grid::new([0, 5]).with_step([1.0; 2]).with_origin([0.0; 2]);
     assert!(mnoise::fill_grid2(&empty, &mut []).is_ok());
 }

@@ -49,14 +49,16 @@ fn fractals() -> Vec<Fractal> {
             (0, 2.0, 0.5),
             (40, 2.0, 0.5),
         ] {
+            let base = Fractal::new(kind, octaves);
             for hash in [HashSource::Compute, HashSource::Table] {
-                v.push(Fractal {
-                    kind,
-                    octaves,
-                    lacunarity: lac,
-                    gain,
-                    hash,
-                });
+                for seed in [0, 0x5eed] {
+                    v.push(
+                        base.with_lacunarity(lac)
+                            .with_gain(gain)
+                            .with_hash(hash)
+                            .with_seed(seed),
+                    );
+                }
             }
         }
     }
@@ -68,10 +70,7 @@ fn every_path_gives_the_same_bits() {
     let mut rng = Rng(0xF8AC);
     let edges = edge_values();
     for f in fractals() {
-        let reference = Fractal {
-            hash: HashSource::Compute,
-            ..f
-        };
+        let reference = f.with_hash(HashSource::Compute);
         for dim in 1..=4 {
             let n = 203;
             let pts: Vec<Point> = (0..n)
@@ -137,13 +136,17 @@ fn every_path_gives_the_same_bits() {
 #[test]
 fn grid_paths_give_the_same_bits() {
     for f in fractals() {
-        let g1 = Grid::new([-3.3], [0.07], [77]);
-        let g2 = Grid {
-            start: [5, -9],
-            ..Grid::new([0.1, 40.0], [1.0 / 16.0, 0.3], [70, 9])
-        };
-        let g3 = Grid::new([0.5, -1.0, 7.0], [0.2, 0.13, 0.5], [19, 6, 4]);
-        let g4 = Grid::new([0.5, -1.0, 7.0, 2.0], [0.2, 0.13, 0.5, 0.7], [11, 3, 3, 3]);
+        let g1 = Grid::new([77]).with_step([0.07]).with_origin([-3.3]);
+        let g2 = Grid::new([70, 9])
+            .with_step([1.0 / 16.0, 0.3])
+            .with_origin([0.1, 40.0])
+            .tile([5, -9], [70, 9]);
+        let g3 = Grid::new([19, 6, 4])
+            .with_step([0.2, 0.13, 0.5])
+            .with_origin([0.5, -1.0, 7.0]);
+        let g4 = Grid::new([11, 3, 3, 3])
+            .with_step([0.2, 0.13, 0.5, 0.7])
+            .with_origin([0.5, -1.0, 7.0, 2.0]);
         let mut o1 = vec![0.0; 77];
         f.fill_grid1(&g1, &mut o1).unwrap();
         let mut o2 = vec![0.0; 630];
@@ -223,7 +226,10 @@ fn length_errors() {
         "mnoise::Fractal::fill2: lengths differ: xs 3, ys 2, out 3"
     );
     let e = f
-        .fill_grid2(&Grid::new([0.0; 2], [1.0; 2], [2, 2]), &mut [0.0; 3])
+        .fill_grid2(
+            &Grid::new([2, 2]).with_step([1.0; 2]).with_origin([0.0; 2]),
+            &mut [0.0; 3],
+        )
         .unwrap_err();
     assert_eq!(e.out, 3);
 }

@@ -405,7 +405,7 @@ pub fn main() {
         let w = format!("grid2 512^2 {tag}");
         let mut pend: Vec<Pending> = Vec::new();
         let mut out = vec![0.0f32; G2 * G2];
-        let g = mnoise::Grid::new([0.0, 0.0], [STEP; 2], [G2, G2]);
+        let g = mnoise::Grid::new([G2, G2]).with_step([STEP; 2]).with_origin([0.0, 0.0]);
         pend.push(if oct == 1 {
             bench(&w, "mnoise", "fill_grid2", lat2, move |o| mnoise::fill_grid2(&g, o).unwrap())
         } else {
@@ -494,7 +494,7 @@ pub fn main() {
         let w = format!("grid3 64^3 {tag}");
         let mut pend: Vec<Pending> = Vec::new();
         let mut out = vec![0.0f32; G3 * G3 * G3];
-        let g = mnoise::Grid::new([0.0; 3], [STEP; 3], [G3; 3]);
+        let g = mnoise::Grid::new([G3; 3]).with_step([STEP; 3]).with_origin([0.0; 3]);
         pend.push(if oct == 1 {
             bench(&w, "mnoise", "fill_grid3", lat3, move |o| mnoise::fill_grid3(&g, o).unwrap())
         } else {

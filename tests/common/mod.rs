@@ -197,7 +197,27 @@ pub struct Case {
 /// Reads `tests/data/noise{dim}.txt`: `dim` hex input bit patterns, then the output bits
 /// or `nan`, per line; `#` starts a comment line.
 pub fn conformance(dim: usize) -> Vec<Case> {
-    let path = format!("{}/tests/data/noise{dim}.txt", env!("CARGO_MANIFEST_DIR"));
+    read_cases(&format!("noise{dim}.txt"), 0, dim, 1)
+        .into_iter()
+        .map(|c| Case {
+            point: c.point,
+            expect: c.expect[0],
+        })
+        .collect()
+}
+
+/// One line of a conformance file: leading integers (hex), the point, the expected bits.
+pub struct Line {
+    pub lead: Vec<u32>,
+    pub point: Point,
+    pub expect: Vec<f32>,
+}
+
+/// Reads `tests/data/{name}`: per line `lead` hex integers (a seed), `dim` hex input bit
+/// patterns, then `outs` expected output bit patterns (hex or `nan`); `#` starts a comment
+/// line.
+pub fn read_cases(name: &str, lead: usize, dim: usize, outs: usize) -> Vec<Line> {
+    let path = format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let mut cases = Vec::new();
     for (n, line) in text.lines().enumerate() {
@@ -206,20 +226,29 @@ pub fn conformance(dim: usize) -> Vec<Case> {
             continue;
         }
         let fields: Vec<&str> = line.split_whitespace().collect();
-        assert_eq!(fields.len(), dim + 1, "{path}:{}: {line}", n + 1);
+        assert_eq!(fields.len(), lead + dim + outs, "{path}:{}: {line}", n + 1);
         let bits = |s: &str| {
             u32::from_str_radix(s, 16).unwrap_or_else(|e| panic!("{path}:{}: {s}: {e}", n + 1))
         };
         let mut point = [0f32; 4];
         for k in 0..dim {
-            point[k] = f32::from_bits(bits(fields[k]));
+            point[k] = f32::from_bits(bits(fields[lead + k]));
         }
-        let expect = if fields[dim] == "nan" {
-            f32::NAN
-        } else {
-            f32::from_bits(bits(fields[dim]))
-        };
-        cases.push(Case { point, expect });
+        let expect = fields[lead + dim..]
+            .iter()
+            .map(|&f| {
+                if f == "nan" {
+                    f32::NAN
+                } else {
+                    f32::from_bits(bits(f))
+                }
+            })
+            .collect();
+        cases.push(Line {
+            lead: fields[..lead].iter().map(|&f| bits(f)).collect(),
+            point,
+            expect,
+        });
     }
     assert!(cases.len() >= 100, "{path}: only {} cases", cases.len());
     cases
@@ -345,9 +374,31 @@ pub mod reference {
 
     /// Noise of dimension `p.len()` (1 to 4).
     pub fn noise(pt: &[f32]) -> f32 {
+        noise_seeded(0, pt)
+    }
+
+    /// lowbias32, written out from SPEC.md section 6 in 64-bit arithmetic.
+    pub fn mix32(s: u32) -> u32 {
+        let mut s = u64::from(s);
+        s ^= s >> 16;
+        s = (s * 0x7feb_352d) & 0xFFFF_FFFF;
+        s ^= s >> 15;
+        s = (s * 0x846c_a68b) & 0xFFFF_FFFF;
+        s ^= s >> 16;
+        s as u32
+    }
+
+    /// Seeded noise of dimension `p.len()`: every lattice index shifted by the seed's
+    /// offset `(mix32(seed) / 61^k) mod 61` on axis `k` before hashing.
+    pub fn noise_seeded(seed: u32, pt: &[f32]) -> f32 {
         let n = pt.len();
+        let m = i64::from(mix32(seed));
         let f: Vec<f32> = pt.iter().map(|&c| c - c.floor()).collect();
-        let idx: Vec<i64> = pt.iter().map(|&c| index(c)).collect();
+        let idx: Vec<i64> = pt
+            .iter()
+            .enumerate()
+            .map(|(k, &c)| (index(c) + (m / 61i64.pow(k as u32)) % 61) % 61)
+            .collect();
         // Corner values in the order x fastest.
         let mut vals: Vec<f32> = (0..1usize << n)
             .map(|corner| {

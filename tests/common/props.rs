@@ -177,12 +177,11 @@ pub fn fuzz_fills(data: &[u8]) {
     }
     macro_rules! grid {
         ($n:literal, $fill:ident) => {{
-            let g = Grid::<$n> {
-                origin: origin[..$n].try_into().unwrap(),
-                step: step[..$n].try_into().unwrap(),
-                start: start[..$n].try_into().unwrap(),
-                size: size[..$n].try_into().unwrap(),
-            };
+            let sz: [usize; $n] = size[..$n].try_into().unwrap();
+            let g = Grid::<$n>::new(sz)
+                .with_step(step[..$n].try_into().unwrap())
+                .with_origin(origin[..$n].try_into().unwrap())
+                .tile(start[..$n].try_into().unwrap(), sz);
             let total = g.len().unwrap();
             let mut whole = vec![0.0; total];
             mnoise::$fill(hash, &g, &mut whole).unwrap();
