@@ -3,12 +3,13 @@
 //! instructions per sample for every case (it re-runs itself under
 //! `valgrind --tool=callgrind`, counting only inside the measured function).
 //!
-//! Needs valgrind on the PATH (Debian: `apt-get install valgrind`).
+//! Needs valgrind on the PATH (Debian: `apt-get install valgrind`); without it the bench
+//! fails (exit code 2) rather than pass having counted nothing.
 
 mod common;
 use common::Points;
 use mnoise::wide::{f32x4, f32x8};
-use mnoise::{Grid, HashSource, compute, table};
+use mnoise::{Grid, HashSource, ModifiedNoise, compute, table};
 use std::hint::black_box;
 use std::process::Command;
 
@@ -41,6 +42,11 @@ const CASES: &[&str] = &[
     "4D x8 table",
     "fill3 compute",
     "fill3 table",
+    "3D scalar seeded compute",
+    "3D x8 seeded compute",
+    "fill3 seeded compute",
+    "fill3 seeded table",
+    "grid3 64^3 1/16 seeded compute",
     "grid2 512x512 1/16 compute",
     "grid2 512x512 1/16 table",
     "grid3 64^3 1/16 compute",
@@ -68,6 +74,35 @@ macro_rules! lanes {
 fn measured(case: &str, p: &Points, out: &mut [f32]) -> usize {
     let dim = case.as_bytes()[0].wrapping_sub(b'0') as usize;
     let [x, y, z, w] = &p.c;
+    if case.contains("seeded") {
+        // The seeded counterparts of the unseeded cases: the cost of a seed.
+        let h = if case.ends_with("table") {
+            HashSource::Table
+        } else {
+            HashSource::Compute
+        };
+        let n = ModifiedNoise::new(black_box(0x5eed)).with_hash(h);
+        if case.starts_with("3D scalar") {
+            for i in 0..N {
+                out[i] = n.noise3(x[i], y[i], z[i]);
+            }
+        } else if case.starts_with("3D x8") {
+            let l = |k: usize, i: usize| f32x8::new(p.c[k][i..i + 8].try_into().unwrap());
+            for i in (0..N).step_by(8) {
+                let v = n.noise3(l(0, i), l(1, i), l(2, i));
+                out[i..i + 8].copy_from_slice(&v.to_array());
+            }
+        } else if case.starts_with("fill3") {
+            n.fill3(&x[..N], &y[..N], &z[..N], &mut out[..N]).unwrap();
+        } else {
+            let g = Grid::new([64, 64, 64])
+                .with_step([1.0 / 16.0; 3])
+                .with_origin([0.25, -3.5, 7.0]);
+            n.fill_grid3(&g, &mut out[..64 * 64 * 64]).unwrap();
+            return 64 * 64 * 64;
+        }
+        return N;
+    }
     match case.split_at(case.find(' ').unwrap_or(0)).1.trim() {
         "scalar compute" | "scalar table" => {
             let t = case.ends_with("table");
@@ -163,8 +198,11 @@ fn main() {
         return;
     }
     if Command::new("valgrind").arg("--version").output().is_err() {
-        eprintln!("instructions: valgrind is not installed; nothing measured");
-        return;
+        // A failure, not a skip: a run that counted nothing must not pass (in CI or not).
+        eprintln!(
+            "instructions: valgrind is not installed (Debian: apt-get install valgrind); nothing measured"
+        );
+        std::process::exit(2);
     }
     let me = std::env::current_exe().expect("own path");
     println!("instructions per sample (callgrind, inside the measured function only)");

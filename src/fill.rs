@@ -186,13 +186,14 @@ pub(crate) trait PointField<L, const N: usize> {
     fn eval(&self, p: [L; N]) -> L;
 }
 
-/// The noise itself, with hash strategy `S` and a seed's lattice offsets.
-pub(crate) struct NoiseField<S> {
+/// The noise itself, with hash strategy `S` and a seed's lattice offsets; `SEEDED` false
+/// means offsets of 0, as a constant, so that the unseeded fills do no index shift at all.
+pub(crate) struct NoiseField<S, const SEEDED: bool> {
     off: [u32; 4],
     strategy: core::marker::PhantomData<S>,
 }
 
-impl<S> NoiseField<S> {
+impl<S, const SEEDED: bool> NoiseField<S, SEEDED> {
     #[inline(always)]
     pub(crate) fn new(off: [u32; 4]) -> Self {
         NoiseField {
@@ -202,10 +203,12 @@ impl<S> NoiseField<S> {
     }
 }
 
-impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N> for NoiseField<S> {
+impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointField<L, N>
+    for NoiseField<S, SEEDED>
+{
     #[inline(always)]
     fn eval(&self, p: [L; N]) -> L {
-        kernel::noise::<L, S, N>(p, &self.off)
+        kernel::noise::<L, S, N>(p, if SEEDED { Some(&self.off) } else { None })
     }
 }
 
@@ -278,9 +281,22 @@ pub(crate) fn noise_points<L: Lane, const N: usize>(
     inputs: [&[f32]; N],
     out: &mut [f32],
 ) {
-    match hash {
-        HashSource::Compute => fill_points::<L, N>(inputs, out, &NoiseField::<Compute>::new(off)),
-        HashSource::Table => fill_points::<L, N>(inputs, out, &NoiseField::<Table>::new(off)),
+    // (Measured: with the offsets a run-time value in the unseeded fills too, `fill3`
+    // cost 50.1 instead of 47.9 instructions per sample; `cargo bench --bench instructions`.)
+    let seeded = off != [0; 4];
+    match (hash, seeded) {
+        (HashSource::Compute, false) => {
+            fill_points::<L, N>(inputs, out, &NoiseField::<Compute, false>::new(off))
+        }
+        (HashSource::Compute, true) => {
+            fill_points::<L, N>(inputs, out, &NoiseField::<Compute, true>::new(off))
+        }
+        (HashSource::Table, false) => {
+            fill_points::<L, N>(inputs, out, &NoiseField::<Table, false>::new(off))
+        }
+        (HashSource::Table, true) => {
+            fill_points::<L, N>(inputs, out, &NoiseField::<Table, true>::new(off))
+        }
     }
 }
 

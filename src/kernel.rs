@@ -213,28 +213,29 @@ fn lerp<L: Lane>(t: L, a: L, b: L) -> L {
 }
 
 /// The lattice index `i` shifted by a seed's offset `o` (`0..61`): `(i + o) mod 61`
-/// (SPEC.md section 6). No operation at all for `o == 0`, so the unseeded paths, whose
-/// offsets are the constant 0, compile to exactly what they were without seeds.
+/// (SPEC.md section 6).
 #[inline(always)]
-pub(crate) fn shift<L: Lane>(i: L, o: u32) -> L {
-    if o == 0 {
-        i
-    } else {
-        wrap61(i + L::splat(o as f32))
-    }
+fn shift<L: Lane>(i: L, o: u32) -> L {
+    wrap61(i + L::splat(o as f32))
 }
 
 /// Modified noise of dimension `N` at the point `p`, lane by lane, with the lattice
-/// offsets `off` of a seed (`[0; 4]` for the unseeded noise).
+/// offsets `off` of a seed, or none (`None`: the unseeded noise, with no index shift at
+/// all, so that the unseeded paths compile to what they were without seeds).
 #[inline(always)]
-pub(crate) fn noise<L: Lane, S: Strategy, const N: usize>(p: [L; N], off: &[u32; 4]) -> L {
+pub(crate) fn noise<L: Lane, S: Strategy, const N: usize>(p: [L; N], off: Option<&[u32; 4]>) -> L {
     // Plain loops, not `array::map`: `map` is not always inlined, and then the arrays
     // go through memory (measured: a quarter of the scalar instructions).
     let mut ax = [Axis::zero(); N];
     let mut idx = [L::splat(0.0); N];
     for k in 0..N {
         ax[k] = axis(p[k]);
-        idx[k] = shift(ax[k].i, off[k]);
+        idx[k] = ax[k].i;
+    }
+    if let Some(off) = off {
+        for k in 0..N {
+            idx[k] = shift(idx[k], off[k]);
+        }
     }
     let h = S::corners::<L, N>(&idx);
     blend::<L, S, N>(&ax, &h)

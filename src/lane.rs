@@ -3,7 +3,7 @@
 //! where the build has AVX-512).
 //!
 //! Only operations that were measured to give identical bits on every `wide` backend are
-//! used here (see `shared/TOOLING.md`): `floor`, plain `+ - *`, comparisons with `select`,
+//! used here (measured per backend; the README's "Determinism"): `floor`, plain `+ - *`, comparisons with `select`,
 //! `trunc_int` of small non-negative integers, and integer bit operations. No fused multiply-add,
 //! no `min`/`max` (their sign of zero differs), no `round_int`.
 

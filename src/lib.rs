@@ -165,7 +165,7 @@ macro_rules! strategy_fns {
         #[inline]
         #[must_use]
         pub fn $name($($arg: $L),+) -> $L {
-            $crate::kernel::noise::<$L, $S, { [$(stringify!($arg)),+].len() }>([$($arg),+], &[0; 4])
+            $crate::kernel::noise::<$L, $S, { [$(stringify!($arg)),+].len() }>([$($arg),+], None)
         }
     };
 }

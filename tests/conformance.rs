@@ -1,5 +1,5 @@
-//! The conformance vectors of `shared/conformance/` (copied to `tests/data/`), made from
-//! SPEC.md by an independent implementation, on every path of the crate.
+//! The conformance vectors in `tests/data/noise{1..4}.txt`, made from the contract
+//! (`docs/SPEC.md`) by an independent implementation, on every path of the crate.
 
 mod common;
 use common::*;
