@@ -12,6 +12,7 @@ fn points_every_dimension() {
         for _ in 0..8_000 {
             let p: [[f32; 4]; 8] = std::array::from_fn(|_| rng.point());
             props::check_points(dim, &p);
+            props::check_seeded(dim, rng.next_u64() as u32, &p);
         }
     }
 }

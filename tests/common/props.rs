@@ -5,7 +5,7 @@
 #![allow(dead_code)]
 
 use mnoise::wide::{f32x4, f32x8};
-use mnoise::{Grid, HashSource};
+use mnoise::{Grid, HashSource, Lanes, ModifiedNoise};
 
 fn same(a: f32, b: f32) -> bool {
     (a.is_nan() && b.is_nan()) || a.to_bits() == b.to_bits()
@@ -121,6 +121,67 @@ pub fn fuzz_points(dim: usize, data: &[u8]) {
     let mut f = Floats::new(data);
     let p: [[f32; 4]; 8] = std::array::from_fn(|_| std::array::from_fn(|_| f.next_f32()));
     check_points(dim, &p);
+    check_seeded(dim, f.next_u32(), &p);
+}
+
+/// `ModifiedNoise` of dimension `dim` at `p` on any lanes.
+pub fn seeded<L: Lanes>(n: &ModifiedNoise, dim: usize, p: &[L]) -> L {
+    match dim {
+        1 => n.noise1(p[0]),
+        2 => n.noise2(p[0], p[1]),
+        3 => n.noise3(p[0], p[1], p[2]),
+        _ => n.noise4(p[0], p[1], p[2], p[3]),
+    }
+}
+
+/// Seed `seed` on eight points: every hash source on 1, 4 and 8 lanes gives the bits of the
+/// seeded scalar noise (itself checked against the seeded conformance vectors), and a
+/// seed is a whole-cell translation (the value at `p` equals the unseeded value at
+/// `p + offsets` where those sums are exact: the points rounded to 1/64 in `[-1024, 1024)`).
+pub fn check_seeded(dim: usize, seed: u32, p: &[[f32; 4]; 8]) {
+    let n = ModifiedNoise::new(seed);
+    let r: [f32; 8] = std::array::from_fn(|i| seeded(&n, dim, &p[i][..dim]));
+    for h in [HashSource::Compute, HashSource::Table] {
+        let m = n.with_hash(h);
+        let x8: Vec<f32x8> = (0..dim)
+            .map(|k| f32x8::new(std::array::from_fn(|i| p[i][k])))
+            .collect();
+        let v8 = seeded(&m, dim, &x8).to_array();
+        for i in 0..8 {
+            let x4: Vec<f32x4> = (0..dim)
+                .map(|k| f32x4::new(std::array::from_fn(|j| p[(i + j) % 8][k])))
+                .collect();
+            let v4 = seeded(&m, dim, &x4).to_array()[0];
+            let v1 = seeded(&m, dim, &p[i][..dim]);
+            for (name, v) in [("scalar", v1), ("x4", v4), ("x8", v8[i])] {
+                assert!(
+                    same(v, r[i]),
+                    "seed {seed:#x} {h:?} {name} noise{dim}({:?}) = {v:e}, scalar {:e}",
+                    &p[i][..dim],
+                    r[i]
+                );
+            }
+        }
+    }
+    let o = n.offsets();
+    for q in p {
+        let c: Vec<f32> = q[..dim]
+            .iter()
+            .map(|&v| {
+                if v.is_finite() {
+                    ((v * 64.0) as i32 % 65_536) as f32 / 64.0
+                } else {
+                    0.5
+                }
+            })
+            .collect();
+        let moved: Vec<f32> = c.iter().zip(o).map(|(&v, o)| v + o as f32).collect();
+        let (a, b) = (seeded(&n, dim, &c), scalar(dim, &moved));
+        assert!(
+            same(a, b),
+            "seed {seed:#x}: noise{dim}({c:?}) = {a:e}, unseeded at {moved:?} = {b:e}"
+        );
+    }
 }
 
 /// The scalar reference of dimension `dim` at `p` (its first `dim` coordinates).
@@ -144,22 +205,36 @@ pub fn fuzz_fills(data: &[u8]) {
     } else {
         HashSource::Table
     };
+    // Half the runs seeded (through `ModifiedNoise`), half through the free functions.
+    let seed = if ctl & (1 << 10) == 0 {
+        0
+    } else {
+        f.next_u32()
+    };
+    let n = ModifiedNoise::new(seed).with_hash(hash);
     // Batch.
     let len = ((ctl >> 3) & 127) as usize;
     let cols: Vec<Vec<f32>> = (0..dim)
         .map(|_| (0..len).map(|_| f.next_f32()).collect())
         .collect();
     let mut out = vec![0.0; len];
-    match dim {
-        1 => mnoise::fill1_with(hash, &cols[0], &mut out),
-        2 => mnoise::fill2_with(hash, &cols[0], &cols[1], &mut out),
-        3 => mnoise::fill3_with(hash, &cols[0], &cols[1], &cols[2], &mut out),
-        _ => mnoise::fill4_with(hash, &cols[0], &cols[1], &cols[2], &cols[3], &mut out),
+    match (dim, seed) {
+        (1, 0) => mnoise::fill1_with(hash, &cols[0], &mut out),
+        (2, 0) => mnoise::fill2_with(hash, &cols[0], &cols[1], &mut out),
+        (3, 0) => mnoise::fill3_with(hash, &cols[0], &cols[1], &cols[2], &mut out),
+        (_, 0) => mnoise::fill4_with(hash, &cols[0], &cols[1], &cols[2], &cols[3], &mut out),
+        (1, _) => n.fill1(&cols[0], &mut out),
+        (2, _) => n.fill2(&cols[0], &cols[1], &mut out),
+        (3, _) => n.fill3(&cols[0], &cols[1], &cols[2], &mut out),
+        _ => n.fill4(&cols[0], &cols[1], &cols[2], &cols[3], &mut out),
     }
     .expect("equal lengths");
     for i in 0..len {
         let p: Vec<f32> = cols.iter().map(|c| c[i]).collect();
-        assert!(same(out[i], scalar(dim, &p)), "fill{dim} [{i}] at {p:?}");
+        assert!(
+            same(out[i], seeded(&n, dim, &p)),
+            "fill{dim} seed {seed:#x} [{i}] at {p:?}"
+        );
     }
     // Grid: small sizes, arbitrary origin and step, split into tiles at random offsets.
     let mut size = [1usize; 4];
@@ -176,7 +251,14 @@ pub fn fuzz_fills(data: &[u8]) {
         step[k] = f.next_f32();
     }
     macro_rules! grid {
-        ($n:literal, $fill:ident) => {{
+        ($n:literal, $fill:ident, $method:ident) => {{
+            let fill = |g: &Grid<$n>, out: &mut [f32]| {
+                if seed == 0 {
+                    mnoise::$fill(hash, g, out)
+                } else {
+                    n.$method(g, out)
+                }
+            };
             let sz: [usize; $n] = size[..$n].try_into().unwrap();
             let g = Grid::<$n>::new(sz)
                 .with_step(step[..$n].try_into().unwrap())
@@ -184,7 +266,7 @@ pub fn fuzz_fills(data: &[u8]) {
                 .tile(start[..$n].try_into().unwrap(), sz);
             let total = g.len().unwrap();
             let mut whole = vec![0.0; total];
-            mnoise::$fill(hash, &g, &mut whole).unwrap();
+            fill(&g, &mut whole).unwrap();
             for (i, v) in whole.iter().enumerate() {
                 let mut r = i;
                 let p: Vec<f32> = (0..$n)
@@ -195,8 +277,8 @@ pub fn fuzz_fills(data: &[u8]) {
                     })
                     .collect();
                 assert!(
-                    same(*v, scalar($n, &p)),
-                    "fill_grid{} sample {i} of {g:?}",
+                    same(*v, seeded(&n, $n, &p)),
+                    "fill_grid{} seed {seed:#x} sample {i} of {g:?}",
                     $n
                 );
             }
@@ -211,7 +293,7 @@ pub fn fuzz_fills(data: &[u8]) {
                 }
                 let t = g.tile(off, sz);
                 let mut part = vec![0.0; t.len().unwrap()];
-                mnoise::$fill(hash, &t, &mut part).unwrap();
+                fill(&t, &mut part).unwrap();
                 for (i, v) in part.iter().enumerate() {
                     let mut r = i;
                     let mut j = 0;
@@ -230,9 +312,9 @@ pub fn fuzz_fills(data: &[u8]) {
         }};
     }
     match dim {
-        1 => grid!(1, fill_grid1_with),
-        2 => grid!(2, fill_grid2_with),
-        3 => grid!(3, fill_grid3_with),
-        _ => grid!(4, fill_grid4_with),
+        1 => grid!(1, fill_grid1_with, fill_grid1),
+        2 => grid!(2, fill_grid2_with, fill_grid2),
+        3 => grid!(3, fill_grid3_with, fill_grid3),
+        _ => grid!(4, fill_grid4_with, fill_grid4),
     }
 }
