@@ -3,7 +3,7 @@
 /// The period of the noise along every axis, and the modulus of the hash.
 pub const PERIOD: u32 = 61;
 
-/// `P(v) = v*v mod 61`, the hash of SPEC.md section 1, for any `v` (the crate only needs
+/// `P(v) = v*v mod 61`, the hash of docs/SPEC.md section 1, for any `v` (the crate only needs
 /// `v <= 121`, where `v*v` fits in 16 bits).
 #[inline]
 #[must_use]
@@ -18,7 +18,7 @@ pub const fn hash2(x: u32, y: u32) -> u32 {
     perm(x + perm(y))
 }
 
-/// `lowbias32`, the seed mix of SPEC.md section 6: a bijection of `u32` with `mix32(0) = 0`.
+/// `lowbias32`, the seed mix of docs/SPEC.md section 6: a bijection of `u32` with `mix32(0) = 0`.
 #[inline]
 #[must_use]
 pub(crate) const fn mix32(mut s: u32) -> u32 {

@@ -1,7 +1,7 @@
 //! The one noise kernel: generic over the lane width (`L`), the hash strategy (`S`) and the
 //! dimension (`N`). Every public function is an instance of [`noise`].
 //!
-//! The order of every floating-point operation is the one SPEC.md section 3 fixes; the
+//! The order of every floating-point operation is the one docs/SPEC.md section 3 fixes; the
 //! hash arithmetic is exact (all values are small integers held in `f32`), so its order
 //! is free.
 
@@ -14,7 +14,7 @@ const INV61: f32 = 1.0 / 61.0;
 const ROUND: f32 = 12_582_912.0;
 /// 2^23: `2^23 + v` has `v` in its low mantissa bits for an integer `0 <= v < 2^23`.
 const TWO23: f32 = 8_388_608.0;
-/// The lattice index is taken from the coordinate clamped to +-2^24 (SPEC.md section 1).
+/// The lattice index is taken from the coordinate clamped to +-2^24 (docs/SPEC.md section 1).
 const CLAMP: f32 = 16_777_216.0;
 /// Most corners a kernel has (4D).
 pub(crate) const MAX_CORNERS: usize = 16;
@@ -65,7 +65,7 @@ impl<L: Lane> Axis<L> {
     }
 }
 
-/// The per-axis terms of coordinate `c` (SPEC.md sections 1 and 3).
+/// The per-axis terms of coordinate `c` (docs/SPEC.md sections 1 and 3).
 #[inline(always)]
 pub(crate) fn axis<L: Lane>(c: L) -> Axis<L> {
     let fl = c.floor();
@@ -213,7 +213,7 @@ fn lerp<L: Lane>(t: L, a: L, b: L) -> L {
 }
 
 /// The lattice index `i` shifted by a seed's offset `o` (`0..61`): `(i + o) mod 61`
-/// (SPEC.md section 6).
+/// (docs/SPEC.md section 6).
 #[inline(always)]
 fn shift<L: Lane>(i: L, o: u32) -> L {
     wrap61(i + L::splat(o as f32))

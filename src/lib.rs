@@ -51,13 +51,66 @@
 //! scalar reference's bits:
 //!
 //! ```
-//! let grid = mnoise::Grid::new([64, 64]).with_step([1.0 / 16.0; 2]).with_origin([0.0, 0.0]);
+//! let grid = mnoise::Grid::new([64, 64]).with_step([1.0 / 16.0; 2]);
 //! let mut img = [0.0f32; 64 * 64];
 //! mnoise::fill_grid2(&grid, &mut img).unwrap();
 //! assert_eq!(img[65].to_bits(), mnoise::noise2(1.0 / 16.0, 1.0 / 16.0).to_bits());
 //! let fbm = mnoise::Fractal::fbm(4);
 //! assert!((-1.0..=1.0).contains(&fbm.eval2(0.3, 0.7)));
 //! ```
+//!
+//! # The shape of the API
+//!
+//! Two layers, both with the same bits:
+//!
+//! - **Free functions** for the unseeded noise, the common case: [`noise1`] .. [`noise4`]
+//!   (and `_x4` / `_x8` on lanes), [`fill1`] .. [`fill4`], [`fill_grid1`] ..
+//!   [`fill_grid4`], and the [`compute`] and [`table`] modules to pin the hash source.
+//! - **[`ModifiedNoise`]**, a small `Copy` value carrying the options (seed, hash source),
+//!   with one method per dimension for each shape of input: `noiseN` on `f32`, `f32x4` or
+//!   `f32x8` (one generic method over the sealed [`Lanes`]), `fillN` over slices and
+//!   `fill_gridN` over a [`Grid`]. New options become builder methods on this value, not
+//!   new families of names. [`Fractal`] is the same kind of value for octave sums.
+//!
+//! One example per use:
+//!
+//! ```
+//! use mnoise::{Fractal, Grid, HashSource, ModifiedNoise};
+//! use mnoise::wide::f32x8;
+//!
+//! // Firmware (no_std, no allocator): scalar calls and fills into stack buffers. On a
+//! // microcontroller the computed hash reads no memory (no table in flash).
+//! let mut strip = [0.0f32; 60];
+//! let xs: [f32; 60] = core::array::from_fn(|i| i as f32 * 0.1);
+//! mnoise::fill1(&xs, &mut strip)?;
+//! let brightness = mnoise::compute::noise2(0.3, 0.1);
+//!
+//! // WASM: the same code; build with `RUSTFLAGS="-C target-feature=+simd128"` for SIMD.
+//! let v8 = mnoise::noise3_x8(f32x8::splat(0.5), f32x8::splat(1.5), f32x8::splat(2.5));
+//!
+//! // Batch: structure-of-arrays slices of any length.
+//! let (x, y) = ([0.1f32, 1.7, -3.2], [2.0f32, 0.25, 9.9]);
+//! let mut out = [0.0f32; 3];
+//! mnoise::fill2(&x, &y, &mut out)?;
+//!
+//! // Grid: sample (i, j) at origin + index * step; tiles reproduce the whole grid.
+//! let grid = Grid::new([128, 128]).with_step([1.0 / 16.0; 2]).with_origin([-4.0, 0.0]);
+//! let mut img = vec![0.0f32; 128 * 128];
+//! mnoise::fill_grid2(&grid, &mut img)?;
+//!
+//! // Fractal: fBm, turbulence or ridged, on every path.
+//! let height = Fractal::fbm(6).with_gain(0.55).eval2(0.3, 0.7);
+//!
+//! // Seed (and hash source): one value, the same methods.
+//! let world = ModifiedNoise::new(1234).with_hash(HashSource::Table);
+//! let a: f32 = world.noise3(0.3, 0.7, 0.2);
+//! world.fill_grid2(&grid, &mut img)?;
+//! let seeded_fbm = Fractal::fbm(6).with_seed(1234).eval2(0.3, 0.7);
+//! # let _ = (brightness, v8, height, a, seeded_fbm);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! Analytic derivatives are specified (`docs/SPEC.md` section 5) but not implemented yet.
 //!
 //! # Crate features
 //!
@@ -67,6 +120,10 @@
 //!   functions. This is the crate's only `unsafe` code (`core::arch` intrinsics behind the
 //!   detection; the soundness argument is in `src/avx2.rs`). Turn it off with
 //!   `default-features = false` to keep the build's own lanes.
+//! - `noise`: [`ModifiedNoise`] implements the `noise` crate's (noise-rs 0.9) `NoiseFn<f64,
+//!   2..=4>` and `Seedable`, so that `noise::Fbm::<ModifiedNoise>` and noise-rs's map
+//!   builders run over it. `get([x, y])` is `f64::from(n.noise2(x as f32, y as f32))`.
+//!   noise 0.9 is `no_std` + `alloc` without its own `std` feature; this adds no `std`.
 //!
 //! The crate is `#![no_std]`, needs no allocator and depends only on [`wide`] and `libm`
 //! (both with default features off; `wide` is re-exported as [`mnoise::wide`](wide) so that
@@ -77,7 +134,7 @@
 //!
 //! # Determinism
 //!
-//! Every path returns the bit pattern that `shared/SPEC.md` (in the repository) defines,
+//! Every path returns the bit pattern that [`docs/SPEC.md`](https://docs.rs/crate/mnoise/latest/source/docs/SPEC.md) (in the repository and the package) defines,
 //! on every target and every `-C target-cpu` / `-C target-feature` level: IEEE-754 binary32,
 //! round to nearest even, no fused multiply-add, a fixed order of operations, and only those
 //! `wide` operations that were measured to agree bit for bit on every backend. A NaN result

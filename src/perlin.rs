@@ -128,7 +128,7 @@ pub mod improved {
 
 /// Olano's corner gradients with Perlin's permutation-table hash instead of `v*v mod 61`:
 /// the third panel of the paper's comparison figure (what changing only the gradients
-/// does). Same evaluation order as mNoise (SPEC.md section 3), binary32; hash
+/// does). Same evaluation order as mNoise (docs/SPEC.md section 3), binary32; hash
 /// `H = p[p[p[X] + Y] + Z]` (2D: `p[p[X] + Y]`), gradient signs from its bits 0, 1, 2.
 /// Period 256.
 pub mod corner {
