@@ -33,7 +33,7 @@ use core::arch::x86_64::{
 use core::ops::{Add, Mul, Sub};
 use core::sync::atomic::{AtomicU8, Ordering};
 
-use crate::fill::{Dim, HashSource};
+use crate::fill::{Dim, HashSource, NoiseFields, NoiseFieldsFor};
 use crate::fractal::Fractal;
 use crate::grid::{Grid, GridScratch};
 use crate::lane::{Lane, Pair, SIGN};
@@ -247,48 +247,48 @@ unsafe fn xcr0() -> u64 {
     unsafe { core::arch::x86_64::_xgetbv(0) }
 }
 
-/// Runs `$body` (which names the lane type `$L`) in an AVX2 function if AVX2 is available;
-/// `true` if it ran.
+/// Runs `$body` in an AVX2 function if AVX2 is available; `true` if it ran. The body names
+/// its lanes through the bounds (`<Dim<N> as Avx2Lanes>::L`).
 macro_rules! on_avx2 {
-    ($(#[$m:meta])* fn $try:ident / $entry:ident <$n:ident> ($($arg:ident: $t:ty),*) where $bound:path;
-     $L:ident => $body:expr) => {
+    ($(#[$m:meta])* fn $try:ident / $entry:ident <$(const $g:ident: $gt:ty),*> ($($arg:ident: $t:ty),*)
+     where [$($w:tt)*] => $body:expr) => {
         $(#[$m])*
         #[inline]
-        pub(crate) fn $try<const $n: usize>($($arg: $t),*) -> bool
+        pub(crate) fn $try<$(const $g: $gt),*>($($arg: $t),*) -> bool
         where
-            Dim<$n>: $bound,
+            $($w)*
         {
             if !available() {
                 return false;
             }
             // SAFETY: `available()` found AVX2 on this CPU and operating system.
-            unsafe { $entry::<$n>($($arg),*) };
+            unsafe { $entry::<$($g),*>($($arg),*) };
             true
         }
 
         #[target_feature(enable = "avx2")]
-        fn $entry<const $n: usize>($($arg: $t),*)
+        fn $entry<$(const $g: $gt),*>($($arg: $t),*)
         where
-            Dim<$n>: $bound,
+            $($w)*
         {
-            type $L<const $n: usize> = <Dim<$n> as $bound>::L;
             $body
         }
     };
 }
 
 on_avx2! {
-    /// The batch fill of `noise` on AVX2.
-    fn try_noise_points / noise_points_avx2<N>(hash: HashSource, off: [u32; 4], inputs: [&[f32]; N], out: &mut [f32])
-        where Avx2Lanes;
-    L => crate::fill::noise_points::<L<N>, N>(hash, off, inputs, out)
+    /// The batch fill of `noise` (with `D`, and its gradient) on AVX2.
+    fn try_noise_points / noise_points_avx2<const N: usize, const G: usize, const D: bool>(
+        hash: HashSource, off: [u32; 4], inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G])
+        where [Dim<N>: Avx2Lanes, NoiseFields<D>: NoiseFieldsFor<N, G>]
+    => crate::fill::noise_points::<<Dim<N> as Avx2Lanes>::L, N, G, D>(hash, off, inputs, out, grads)
 }
 
 on_avx2! {
     /// The batch fill of a fractal on AVX2.
-    fn try_fractal_points / fractal_points_avx2<N>(f: &Fractal, inputs: [&[f32]; N], out: &mut [f32])
-        where Avx2Lanes;
-    L => crate::fractal::fractal_points::<L<N>, N>(f, inputs, out)
+    fn try_fractal_points / fractal_points_avx2<const N: usize>(f: &Fractal, inputs: [&[f32]; N], out: &mut [f32])
+        where [Dim<N>: Avx2Lanes]
+    => crate::fractal::fractal_points::<<Dim<N> as Avx2Lanes>::L, N>(f, inputs, out)
 }
 
 /// The grid lanes on the AVX2 path: one `F8`, as on an x86-64-v3 build.
@@ -305,16 +305,24 @@ where
 
 on_avx2! {
     /// The grid fill of `noise` on AVX2.
-    fn try_noise_grid / noise_grid_avx2<N>(hash: HashSource, off: [u32; 4], grid: &Grid<N>, out: &mut [f32])
-        where Avx2Grid;
-    L => crate::grid::noise_grid::<L<N>, N>(hash, off, grid, out)
+    fn try_noise_grid / noise_grid_avx2<const N: usize>(hash: HashSource, off: [u32; 4], grid: &Grid<N>, out: &mut [f32])
+        where [Dim<N>: Avx2Grid]
+    => crate::grid::noise_grid::<<Dim<N> as Avx2Grid>::L, N>(hash, off, grid, out)
+}
+
+on_avx2! {
+    /// The grid fill with derivatives on AVX2 (the batch lanes, row by row).
+    fn try_noise_grid_d / noise_grid_d_avx2<const N: usize>(
+        hash: HashSource, off: [u32; 4], grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N])
+        where [Dim<N>: Avx2Lanes, NoiseFields<true>: NoiseFieldsFor<N, N>]
+    => crate::grid::noise_grid_d::<<Dim<N> as Avx2Lanes>::L, N>(hash, off, grid, out, grads)
 }
 
 on_avx2! {
     /// The grid fill of a fractal on AVX2.
-    fn try_fractal_grid / fractal_grid_avx2<N>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
-        where Avx2Grid;
-    L => crate::fractal::fractal_grid::<L<N>, N>(f, grid, out)
+    fn try_fractal_grid / fractal_grid_avx2<const N: usize>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
+        where [Dim<N>: Avx2Grid]
+    => crate::fractal::fractal_grid::<<Dim<N> as Avx2Grid>::L, N>(f, grid, out)
 }
 
 #[cfg(test)]

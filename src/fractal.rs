@@ -205,10 +205,10 @@ impl<'a, S> FractalField<'a, S> {
     }
 }
 
-impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N> for FractalField<'_, S> {
+impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, 0> for FractalField<'_, S> {
     #[inline(always)]
-    fn eval(&self, p: [L; N]) -> L {
-        eval::<L, S, N>(self.f, self.scale, &self.off, p)
+    fn eval(&self, p: [L; N]) -> (L, [L; 0]) {
+        (eval::<L, S, N>(self.f, self.scale, &self.off, p), [])
     }
 }
 
@@ -273,7 +273,7 @@ fn fill_with<const N: usize>(
 where
     Dim<N>: BatchLanes,
 {
-    check_lengths(function, inputs, out.len())?;
+    check_lengths(function, inputs, out.len(), [])?;
     #[cfg(all(
         feature = "runtime-dispatch",
         target_arch = "x86_64",
@@ -296,11 +296,14 @@ pub(crate) fn fractal_points<L: Lane, const N: usize>(
     // The normalization once per call, not once per vector.
     let scale = f.scale(N);
     match f.hash {
-        HashSource::Compute => {
-            fill_points::<L, N>(inputs, out, &FractalField::<Compute>::new(f, scale))
-        }
+        HashSource::Compute => fill_points::<L, N, 0>(
+            inputs,
+            out,
+            &mut [],
+            &FractalField::<Compute>::new(f, scale),
+        ),
         HashSource::Table => {
-            fill_points::<L, N>(inputs, out, &FractalField::<Table>::new(f, scale))
+            fill_points::<L, N, 0>(inputs, out, &mut [], &FractalField::<Table>::new(f, scale))
         }
     }
 }

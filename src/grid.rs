@@ -4,7 +4,9 @@
 
 use core::fmt;
 
-use crate::fill::{Dim, HashSource, Widest};
+use crate::fill::{
+    BatchLanes, Dim, HashSource, NoiseFields, NoiseFieldsFor, Widest, lens, noise_points,
+};
 use crate::hash::{CELLS, PERIOD, hash2, perm};
 use crate::kernel::{self, Axis, MAX_CORNERS, axis, per_corner};
 use crate::lane::{Lane, MAX_LANES};
@@ -117,16 +119,31 @@ impl<const N: usize> Grid<N> {
     }
 
     pub(crate) fn check(&self, function: &'static str, out: usize) -> Result<(), GridMismatch> {
-        if self.len() == Some(out) {
+        self.check_all(function, out, [])
+    }
+
+    /// Checks that the output and every gradient output hold one value per sample.
+    pub(crate) fn check_all<const G: usize>(
+        &self,
+        function: &'static str,
+        out: usize,
+        grads: [usize; G],
+    ) -> Result<(), GridMismatch> {
+        let len = self.len();
+        if len == Some(out) && grads.iter().all(|&g| Some(g) == len) {
             Ok(())
         } else {
             let mut size = [1; 4];
             size[..N].copy_from_slice(&self.size);
+            let mut glens = [0; 4];
+            glens[..G].copy_from_slice(&grads);
             Err(GridMismatch {
                 function,
                 size,
                 dims: N,
                 out,
+                grads: glens,
+                grad_count: G,
             })
         }
     }
@@ -144,8 +161,12 @@ pub struct GridMismatch {
     pub size: [usize; 4],
     /// The dimension of the grid.
     pub dims: usize,
-    /// The length of the output slice.
+    /// The length of the output slice (the values).
     pub out: usize,
+    /// The lengths of the gradient output slices of a fill with derivatives.
+    pub grads: [usize; 4],
+    /// How many of `grads` are used (0 for a fill of values only).
+    pub grad_count: usize,
 }
 
 impl fmt::Display for GridMismatch {
@@ -167,7 +188,12 @@ impl fmt::Display for GridMismatch {
                 " has more samples than usize holds (output {})",
                 self.out
             ),
+        }?;
+        const GRADS: [&str; 4] = ["d/dx", "d/dy", "d/dz", "d/dw"];
+        for (name, len) in GRADS.iter().zip(&self.grads).take(self.grad_count) {
+            write!(f, ", {name} {len}")?;
         }
+        Ok(())
     }
 }
 
@@ -475,6 +501,75 @@ pub(crate) fn noise_grid<L: Lane, const N: usize>(
             grid_engine::<L, kernel::Compute, N>(grid.size, off, out, coord, &Store)
         }
         HashSource::Table => grid_engine::<L, kernel::Table, N>(grid.size, off, out, coord, &Store),
+    }
+}
+
+/// Fills a grid with noise and its gradient (row by row, in column chunks, through the
+/// batch kernel: bits of the scalar `noiseN_d` at each sample's coordinate).
+#[inline(always)]
+pub(crate) fn fill_grid_noise_d<const N: usize>(
+    function: &'static str,
+    hash: HashSource,
+    off: [u32; 4],
+    grid: &Grid<N>,
+    out: &mut [f32],
+    mut grads: [&mut [f32]; N],
+) -> Result<(), GridMismatch>
+where
+    Dim<N>: BatchLanes,
+    NoiseFields<true>: NoiseFieldsFor<N, N>,
+{
+    grid.check_all(function, out.len(), lens(&grads))?;
+    #[cfg(all(
+        feature = "runtime-dispatch",
+        target_arch = "x86_64",
+        not(target_feature = "avx2")
+    ))]
+    if crate::avx2::try_noise_grid_d::<N>(hash, off, grid, out, &mut grads) {
+        return Ok(());
+    }
+    noise_grid_d::<<Dim<N> as BatchLanes>::L, N>(hash, off, grid, out, &mut grads);
+    Ok(())
+}
+
+/// The grid fill with derivatives on lanes `L`. Lengths must have been checked.
+#[inline(always)]
+pub(crate) fn noise_grid_d<L: Lane, const N: usize>(
+    hash: HashSource,
+    off: [u32; 4],
+    grid: &Grid<N>,
+    out: &mut [f32],
+    grads: &mut [&mut [f32]; N],
+) where
+    NoiseFields<true>: NoiseFieldsFor<N, N>,
+{
+    let w = grid.size[0];
+    let rows: usize = grid.size[1..].iter().product();
+    if w == 0 || rows == 0 {
+        return;
+    }
+    let mut coords = [[0f32; MAX_COLS]; N];
+    for row in 0..rows {
+        let mut r = row;
+        for k in 1..N {
+            coords[k] = [grid.coord(k, r % grid.size[k]); MAX_COLS];
+            r /= grid.size[k];
+        }
+        let mut c0 = 0;
+        while c0 < w {
+            let cols = MAX_COLS.min(w - c0);
+            for (t, x) in coords[0].iter_mut().enumerate().take(cols) {
+                *x = grid.coord(0, c0 + t);
+            }
+            let base = row * w + c0;
+            let mut inputs: [&[f32]; N] = [&[]; N];
+            for (i, c) in inputs.iter_mut().zip(&coords) {
+                *i = &c[..cols];
+            }
+            let mut g = grads.each_mut().map(|g| &mut g[base..base + cols]);
+            noise_points::<L, N, N, true>(hash, off, inputs, &mut out[base..base + cols], &mut g);
+            c0 += cols;
+        }
     }
 }
 

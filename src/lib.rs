@@ -254,3 +254,27 @@ pub use compute::{
     noise1, noise1_x4, noise1_x8, noise2, noise2_x4, noise2_x8, noise3, noise3_x4, noise3_x8,
     noise4, noise4_x4, noise4_x8,
 };
+
+/// Generates the scalar derivative functions `noise1_d` .. `noise4_d`.
+macro_rules! derivative_fns {
+    ($($name:ident $value:ident $dim:literal [$($arg:ident),+];)*) => {$(
+        #[doc = concat!($dim, "D modified noise and its analytic gradient: `(value, [d/d", stringify!($($arg),+), "])`.")]
+        ///
+        #[doc = concat!("The value has the bits of [`", stringify!($value), "`]; the gradient is the \
+            exact derivative of the noise, evaluated in binary32 in the order of the contract \
+            (docs/SPEC.md section 5). NaN everywhere if any coordinate is NaN or infinite. For \
+            seeds, the hash source and lanes, see [`ModifiedNoise`]'s `noiseN_d`.")]
+        #[inline]
+        #[must_use]
+        pub fn $name($($arg: f32),+) -> (f32, [f32; $dim]) {
+            kernel::noise_d::<f32, kernel::Compute, $dim>([$($arg),+], None)
+        }
+    )*};
+}
+
+derivative_fns! {
+    noise1_d noise1 1 [x];
+    noise2_d noise2 2 [x, y];
+    noise3_d noise3 3 [x, y, z];
+    noise4_d noise4 4 [x, y, z, w];
+}
