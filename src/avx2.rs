@@ -26,15 +26,16 @@
 use core::arch::x86_64::{
     __m256, __m256i, _CMP_GE_OQ, _CMP_LE_OQ, _CMP_LT_OQ, _mm_cvtsi32_si128, _mm256_add_ps,
     _mm256_and_ps, _mm256_and_si256, _mm256_blendv_ps, _mm256_castps_si256, _mm256_castsi256_ps,
-    _mm256_cmp_ps, _mm256_cvttps_epi32, _mm256_floor_ps, _mm256_loadu_ps, _mm256_loadu_si256,
-    _mm256_mul_ps, _mm256_or_si256, _mm256_set1_epi32, _mm256_set1_ps, _mm256_sll_epi32,
-    _mm256_srl_epi32, _mm256_storeu_ps, _mm256_storeu_si256, _mm256_sub_ps, _mm256_xor_ps,
+    _mm256_cmp_ps, _mm256_cvttps_epi32, _mm256_div_ps, _mm256_floor_ps, _mm256_loadu_ps,
+    _mm256_loadu_si256, _mm256_mul_ps, _mm256_or_si256, _mm256_set1_epi32, _mm256_set1_ps,
+    _mm256_sll_epi32, _mm256_srl_epi32, _mm256_storeu_ps, _mm256_storeu_si256, _mm256_sub_ps,
+    _mm256_xor_ps,
 };
-use core::ops::{Add, Mul, Sub};
+use core::ops::{Add, Div, Mul, Sub};
 use core::sync::atomic::{AtomicU8, Ordering};
 
 use crate::fill::{Dim, HashSource, NoiseFields, NoiseFieldsFor};
-use crate::fractal::Fractal;
+use crate::fractal::{Fractal, FractalFields, FractalFieldsFor};
 use crate::grid::{Grid, GridScratch};
 use crate::lane::{Lane, Pair, SIGN};
 
@@ -70,6 +71,16 @@ impl Mul for F8 {
     fn mul(self, o: Self) -> Self {
         // SAFETY: see the module docs.
         F8(unsafe { _mm256_mul_ps(self.0, o.0) })
+    }
+}
+
+impl Div for F8 {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        // `vdivps`: IEEE division, correctly rounded, as wide's AVX2 backend.
+        // SAFETY: see the module docs.
+        F8(unsafe { _mm256_div_ps(self.0, o.0) })
     }
 }
 
@@ -285,10 +296,19 @@ on_avx2! {
 }
 
 on_avx2! {
-    /// The batch fill of a fractal on AVX2.
-    fn try_fractal_points / fractal_points_avx2<const N: usize>(f: &Fractal, inputs: [&[f32]; N], out: &mut [f32])
-        where [Dim<N>: Avx2Lanes]
-    => crate::fractal::fractal_points::<<Dim<N> as Avx2Lanes>::L, N>(f, inputs, out)
+    /// The batch fill of a fractal (with `D`, and its gradient) on AVX2.
+    fn try_fractal_points / fractal_points_avx2<const N: usize, const G: usize, const D: bool>(
+        f: &Fractal, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G])
+        where [Dim<N>: Avx2Lanes, FractalFields<D>: FractalFieldsFor<N, G>]
+    => crate::fractal::fractal_points::<<Dim<N> as Avx2Lanes>::L, N, G, D>(f, inputs, out, grads)
+}
+
+on_avx2! {
+    /// The grid fill of a fractal with its gradient on AVX2 (the batch lanes, row by row).
+    fn try_fractal_grid_d / fractal_grid_d_avx2<const N: usize>(
+        f: &Fractal, grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N])
+        where [Dim<N>: Avx2Lanes, FractalFields<true>: FractalFieldsFor<N, N>]
+    => crate::fractal::fractal_grid_d::<<Dim<N> as Avx2Lanes>::L, N>(f, grid, out, grads)
 }
 
 /// The grid lanes on the AVX2 path: one `F8`, as on an x86-64-v3 build.
@@ -321,7 +341,7 @@ on_avx2! {
 on_avx2! {
     /// The grid fill of a fractal on AVX2.
     fn try_fractal_grid / fractal_grid_avx2<const N: usize>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
-        where [Dim<N>: Avx2Grid]
+        where [Dim<N>: Avx2Grid, FractalFields<false>: FractalFieldsFor<N, 0>]
     => crate::fractal::fractal_grid::<<Dim<N> as Avx2Grid>::L, N>(f, grid, out)
 }
 

@@ -3,6 +3,7 @@
 //! per cell) and every value still equal to the scalar reference bit for bit.
 
 use core::fmt;
+use core::marker::PhantomData;
 
 use crate::fill::{
     BatchLanes, Dim, HashSource, NoiseFields, NoiseFieldsFor, Widest, lens, noise_points,
@@ -543,6 +544,51 @@ pub(crate) fn noise_grid_d<L: Lane, const N: usize>(
 ) where
     NoiseFields<true>: NoiseFieldsFor<N, N>,
 {
+    grid_chunks(
+        grid,
+        out,
+        grads,
+        &NoiseChunk::<L> {
+            hash,
+            off,
+            lanes: PhantomData,
+        },
+    );
+}
+
+/// A batch fill run on one chunk of a grid row (a trait, not a closure, for the reason
+/// [`PointField`](crate::fill::PointField) is one).
+pub(crate) trait ChunkFill<const N: usize, const G: usize> {
+    fn fill(&self, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G]);
+}
+
+/// The noise with its gradient on lanes `L`.
+struct NoiseChunk<L> {
+    hash: HashSource,
+    off: [u32; 4],
+    lanes: PhantomData<L>,
+}
+
+impl<L: Lane, const N: usize> ChunkFill<N, N> for NoiseChunk<L>
+where
+    NoiseFields<true>: NoiseFieldsFor<N, N>,
+{
+    #[inline(always)]
+    fn fill(&self, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; N]) {
+        noise_points::<L, N, N, true>(self.hash, self.off, inputs, out, grads);
+    }
+}
+
+/// A grid filled through a batch fill: row by row, in chunks of up to `MAX_COLS` columns,
+/// with the sample coordinates of `Grid::coord` (so the bits of the point functions at each
+/// sample). Lengths must have been checked.
+#[inline(always)]
+pub(crate) fn grid_chunks<const N: usize, const G: usize>(
+    grid: &Grid<N>,
+    out: &mut [f32],
+    grads: &mut [&mut [f32]; G],
+    job: &impl ChunkFill<N, G>,
+) {
     let w = grid.size[0];
     let rows: usize = grid.size[1..].iter().product();
     if w == 0 || rows == 0 {
@@ -551,8 +597,8 @@ pub(crate) fn noise_grid_d<L: Lane, const N: usize>(
     let mut coords = [[0f32; MAX_COLS]; N];
     for row in 0..rows {
         let mut r = row;
-        for k in 1..N {
-            coords[k] = [grid.coord(k, r % grid.size[k]); MAX_COLS];
+        for (k, c) in coords.iter_mut().enumerate().skip(1) {
+            *c = [grid.coord(k, r % grid.size[k]); MAX_COLS];
             r /= grid.size[k];
         }
         let mut c0 = 0;
@@ -567,7 +613,7 @@ pub(crate) fn noise_grid_d<L: Lane, const N: usize>(
                 *i = &c[..cols];
             }
             let mut g = grads.each_mut().map(|g| &mut g[base..base + cols]);
-            noise_points::<L, N, N, true>(hash, off, inputs, &mut out[base..base + cols], &mut g);
+            job.fill(inputs, &mut out[base..base + cols], &mut g);
             c0 += cols;
         }
     }

@@ -123,7 +123,7 @@
 //! - `noise`: [`ModifiedNoise`] implements the `noise` crate's (noise-rs 0.9) `NoiseFn<f64,
 //!   2..=4>` and `Seedable`, so that `noise::Fbm::<ModifiedNoise>` and noise-rs's map
 //!   builders run over it. `get([x, y])` is `f64::from(n.noise2(x as f32, y as f32))`.
-//!   noise 0.9 is `no_std` + `alloc` without its own `std` feature; this adds no `std`.
+//!   noise 0.9 needs `std` (through `num-traits`): a feature for `std` targets.
 //!
 //! The crate is `#![no_std]`, needs no allocator and depends only on [`wide`] and `libm`
 //! (both with default features off; `wide` is re-exported as [`mnoise::wide`](wide) so that

@@ -324,8 +324,7 @@ fn noise_f64(p: &[f64]) -> f64 {
                 .sum()
         })
         .collect();
-    for k in 0..n {
-        let t = f[k];
+    for &t in &f {
         let s = t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
         vals = vals.chunks(2).map(|c| c[0] + s * (c[1] - c[0])).collect();
     }

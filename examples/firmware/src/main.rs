@@ -92,7 +92,9 @@ fn main() -> ! {
     let mut strip = [0.0f32; 60];
     let mut bytes = [0u8; 60];
     for frame in 0..3 {
-        let grid = Grid::new([60, 1]).with_step([0.1, 0.0]).with_origin([0.0, frame as f32 * 0.05]);
+        let grid = Grid::new([60, 1])
+            .with_step([0.1, 0.0])
+            .with_origin([0.0, frame as f32 * 0.05]);
         mnoise::fill_grid2(&grid, &mut strip).unwrap();
         for (b, v) in bytes.iter_mut().zip(&strip) {
             *b = ((v + 1.0) * 127.5) as u8;

@@ -42,7 +42,9 @@ pub extern "C" fn frame(mode: u32, w: u32, h: u32, t: f32, freq: f32, octaves: u
     let Frame { rgba, field } = &mut *f;
     rgba.resize(w * h, 0);
     field.resize(w * h, 0.0);
-    let grid = Grid::new([w, h, 1]).with_step([step, step, 0.0]).with_origin([0.0, 0.0, t]);
+    let grid = Grid::new([w, h, 1])
+        .with_step([step, step, 0.0])
+        .with_origin([0.0, 0.0, t]);
     match mode {
         0 => {
             mnoise::fill_grid3(&grid, field).expect("sizes match");
