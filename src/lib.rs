@@ -110,7 +110,16 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
-//! Analytic derivatives are specified (`docs/SPEC.md` section 5) but not implemented yet.
+//! Derivatives: [`noise3_d`] (and `noiseN_d` on [`ModifiedNoise`] and [`Fractal`], with
+//! `fillN_d` / `fill_gridN_d`) return the value and its analytic gradient, with one
+//! defined bit pattern per component:
+//!
+//! ```
+//! let (v, [dx, dy, dz]) = mnoise::noise3_d(0.3, 0.7, 1.1);
+//! assert_eq!(v, mnoise::noise3(0.3, 0.7, 1.1));
+//! let (h, g) = mnoise::Fractal::fbm(5).eval2_d(0.3f32, 0.7);
+//! # let _ = (dx, dy, dz, h, g);
+//! ```
 //!
 //! # Crate features
 //!
