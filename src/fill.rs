@@ -283,7 +283,7 @@ pub(crate) fn noise_points<L: Lane, const N: usize>(
 ) {
     // (Measured: with the offsets a run-time value in the unseeded fills too, `fill3`
     // cost 50.1 instead of 47.9 instructions per sample; `cargo bench --bench instructions`.)
-    let seeded = off != [0; 4];
+    let seeded = kernel::seed_offsets(&off).is_some();
     match (hash, seeded) {
         (HashSource::Compute, false) => {
             fill_points::<L, N>(inputs, out, &NoiseField::<Compute, false>::new(off))

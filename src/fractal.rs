@@ -248,7 +248,7 @@ fn eval<L: Lane, S: kernel::Strategy, const N: usize>(
         for c in &mut q {
             *c = *c * L::splat(freq);
         }
-        let n = kernel::noise::<L, S, N>(q, (*off != [0; 4]).then_some(off));
+        let n = kernel::noise::<L, S, N>(q, kernel::seed_offsets(off));
         sum = sum + L::splat(amp) * term::<L, N>(f.kind, n);
     }
     finish(norm, lo, sum)

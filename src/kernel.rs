@@ -219,6 +219,13 @@ fn shift<L: Lane>(i: L, o: u32) -> L {
     wrap61(i + L::splat(o as f32))
 }
 
+/// The offsets as the kernel takes them: `None` for a seed without offsets (seed 0), so
+/// that such calls do no index shift at all.
+#[inline(always)]
+pub(crate) fn seed_offsets(off: &[u32; 4]) -> Option<&[u32; 4]> {
+    (*off != [0; 4]).then_some(off)
+}
+
 /// Modified noise of dimension `N` at the point `p`, lane by lane, with the lattice
 /// offsets `off` of a seed, or none (`None`: the unseeded noise, with no index shift at
 /// all, so that the unseeded paths compile to what they were without seeds).

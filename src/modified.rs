@@ -132,11 +132,7 @@ impl ModifiedNoise {
     /// The noise of dimension `N` at `p` on lanes `L`.
     #[inline(always)]
     fn eval<L: Lane, const N: usize>(&self, p: [L; N]) -> L {
-        let off = if self.off == [0; 4] {
-            None
-        } else {
-            Some(&self.off)
-        };
+        let off = kernel::seed_offsets(&self.off);
         match self.hash.unwrap_or(HashSource::Compute) {
             HashSource::Compute => kernel::noise::<L, Compute, N>(p, off),
             HashSource::Table => kernel::noise::<L, Table, N>(p, off),
