@@ -47,6 +47,11 @@ const CASES: &[&str] = &[
     "fill3 seeded compute",
     "fill3 seeded table",
     "grid3 64^3 1/16 seeded compute",
+    "fill2 compute",
+    "fill2 deriv compute",
+    "fill3 deriv compute",
+    "grid2 512x512 1/16 deriv compute",
+    "grid3 64^3 1/16 deriv compute",
     "grid2 512x512 1/16 compute",
     "grid2 512x512 1/16 table",
     "grid3 64^3 1/16 compute",
@@ -74,6 +79,49 @@ macro_rules! lanes {
 fn measured(case: &str, p: &Points, out: &mut [f32]) -> usize {
     let dim = case.as_bytes()[0].wrapping_sub(b'0') as usize;
     let [x, y, z, w] = &p.c;
+    if case == "fill2 compute" {
+        mnoise::fill2_with(HashSource::Compute, &x[..N], &y[..N], &mut out[..N]).unwrap();
+        return N;
+    }
+    if case.contains("deriv") {
+        // Value and gradient (`fillN_d`, `fill_gridN_d`): the cost of the analytic gradient.
+        let n = ModifiedNoise::default().with_hash(HashSource::Compute);
+        let mut g = vec![vec![0.0f32; 1 << 18]; 3];
+        let [a, b, c] = &mut g[..] else {
+            unreachable!()
+        };
+        let g2 = Grid::new([512, 512])
+            .with_step([1.0 / 16.0; 2])
+            .with_origin([0.25, -3.5]);
+        let g3 = Grid::new([64, 64, 64])
+            .with_step([1.0 / 16.0; 3])
+            .with_origin([0.25, -3.5, 7.0]);
+        return if case.starts_with("fill2") {
+            n.fill2_d(&x[..N], &y[..N], &mut out[..N], [&mut a[..N], &mut b[..N]])
+                .unwrap();
+            N
+        } else if case.starts_with("fill3") {
+            n.fill3_d(
+                &x[..N],
+                &y[..N],
+                &z[..N],
+                &mut out[..N],
+                [&mut a[..N], &mut b[..N], &mut c[..N]],
+            )
+            .unwrap();
+            N
+        } else if case.starts_with("grid2") {
+            let m = 512 * 512;
+            n.fill_grid2_d(&g2, &mut out[..m], [&mut a[..m], &mut b[..m]])
+                .unwrap();
+            m
+        } else {
+            let m = 64 * 64 * 64;
+            n.fill_grid3_d(&g3, &mut out[..m], [&mut a[..m], &mut b[..m], &mut c[..m]])
+                .unwrap();
+            m
+        };
+    }
     if case.contains("seeded") {
         // The seeded counterparts of the unseeded cases: the cost of a seed.
         let h = if case.ends_with("table") {

@@ -5,7 +5,7 @@
 
 use mnoise::perlin::{Original, corner, improved};
 use mnoise::wide::{f32x4, f32x8};
-use mnoise::{Fractal, Grid, HashSource, shaders};
+use mnoise::{Fractal, FractalKind, Grid, HashSource, shaders};
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -101,6 +101,67 @@ fn main() {
     written.push(save(&dir, "wood.png", SIZE, SIZE, &px));
     let px = image(4.0, |x, y| rgb(shaders::marble(x, y, 0.5)));
     written.push(save(&dir, "marble.png", SIZE, SIZE, &px));
+
+    // A lit terrain: a heightmap of fBm (6 octaves, one grid fill with derivatives), shaded
+    // with normals from the analytic gradient: n = (-h*dh/dx, -h*dh/dy, 1), normalized.
+    let terrain = Fractal::fbm(6).with_gain(0.5);
+    let step = 4.0 / SIZE as f32;
+    let tg = Grid::new([SIZE, SIZE])
+        .with_step([step; 2])
+        .with_origin([1.3, 0.7]);
+    let (mut hgt, mut dx, mut dy) = (
+        vec![0.0; SIZE * SIZE],
+        vec![0.0; SIZE * SIZE],
+        vec![0.0; SIZE * SIZE],
+    );
+    terrain
+        .fill_grid2_d(&tg, &mut hgt, [&mut dx, &mut dy])
+        .expect("grid size");
+    let relief = 0.6;
+    let light = {
+        let l = [-0.6f32, -0.5, 0.62];
+        let n = (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]).sqrt();
+        l.map(|c| c / n)
+    };
+    let shade = |h: f32, gx: f32, gy: f32| -> [u8; 3] {
+        let nrm = [-relief * gx, -relief * gy, 1.0];
+        let len = (nrm[0] * nrm[0] + nrm[1] * nrm[1] + 1.0).sqrt();
+        let lam = ((nrm[0] * light[0] + nrm[1] * light[1] + nrm[2] * light[2]) / len).max(0.0);
+        // Colour by height: water, grass, rock, snow.
+        let base = if h < -0.15 {
+            [0.20, 0.35, 0.60]
+        } else if h < 0.15 {
+            [0.30, 0.55, 0.25]
+        } else if h < 0.4 {
+            [0.50, 0.45, 0.38]
+        } else {
+            [0.95, 0.95, 0.97]
+        };
+        rgb(base.map(|c| c * (0.25 + 0.75 * lam)))
+    };
+    let px: Vec<[u8; 3]> = (0..SIZE * SIZE)
+        .map(|i| shade(hgt[i], dx[i], dy[i]))
+        .collect();
+    written.push(save(&dir, "terrain.png", SIZE, SIZE, &px));
+
+    // Plain fBm against derivative-damped fBm (Quilez), same octaves, shaded the same way.
+    let damped = Fractal::new(FractalKind::DampedFbm, 6);
+    let mut px = vec![[255u8; 3]; (2 * SIZE + 4) * SIZE];
+    for (k, f) in [Fractal::fbm(6), damped].iter().enumerate() {
+        f.fill_grid2_d(&tg, &mut hgt, [&mut dx, &mut dy])
+            .expect("grid size");
+        // The damped kind has no analytic gradient: shade both with central differences of
+        // the height map, so the two panels are lit alike.
+        for j in 0..SIZE {
+            for i in 0..SIZE {
+                let at = |a: usize, b: usize| hgt[b.min(SIZE - 1) * SIZE + a.min(SIZE - 1)];
+                let gx = (at(i + 1, j) - at(i.saturating_sub(1), j)) / (2.0 * step);
+                let gy = (at(i, j + 1) - at(i, j.saturating_sub(1))) / (2.0 * step);
+                px[j * (2 * SIZE + 4) + k * (SIZE + 4) + i] = shade(hgt[j * SIZE + i], gx, gy);
+            }
+        }
+    }
+    written.push(save(&dir, "damped.png", 2 * SIZE + 4, SIZE, &px));
 
     // The period made visible: two by two periods of 2D noise, period lines in red.
     let px_per_unit = 4;

@@ -26,15 +26,16 @@
 use core::arch::x86_64::{
     __m256, __m256i, _CMP_GE_OQ, _CMP_LE_OQ, _CMP_LT_OQ, _mm_cvtsi32_si128, _mm256_add_ps,
     _mm256_and_ps, _mm256_and_si256, _mm256_blendv_ps, _mm256_castps_si256, _mm256_castsi256_ps,
-    _mm256_cmp_ps, _mm256_cvttps_epi32, _mm256_floor_ps, _mm256_loadu_ps, _mm256_loadu_si256,
-    _mm256_mul_ps, _mm256_or_si256, _mm256_set1_epi32, _mm256_set1_ps, _mm256_sll_epi32,
-    _mm256_srl_epi32, _mm256_storeu_ps, _mm256_storeu_si256, _mm256_sub_ps, _mm256_xor_ps,
+    _mm256_cmp_ps, _mm256_cvttps_epi32, _mm256_div_ps, _mm256_floor_ps, _mm256_loadu_ps,
+    _mm256_loadu_si256, _mm256_mul_ps, _mm256_or_si256, _mm256_set1_epi32, _mm256_set1_ps,
+    _mm256_sll_epi32, _mm256_srl_epi32, _mm256_storeu_ps, _mm256_storeu_si256, _mm256_sub_ps,
+    _mm256_xor_ps,
 };
-use core::ops::{Add, Mul, Sub};
+use core::ops::{Add, Div, Mul, Sub};
 use core::sync::atomic::{AtomicU8, Ordering};
 
-use crate::fill::{Dim, HashSource};
-use crate::fractal::Fractal;
+use crate::fill::{Dim, HashSource, NoiseFields, NoiseFieldsFor};
+use crate::fractal::{Fractal, FractalFields, FractalFieldsFor};
 use crate::grid::{Grid, GridScratch};
 use crate::lane::{Lane, Pair, SIGN};
 
@@ -70,6 +71,16 @@ impl Mul for F8 {
     fn mul(self, o: Self) -> Self {
         // SAFETY: see the module docs.
         F8(unsafe { _mm256_mul_ps(self.0, o.0) })
+    }
+}
+
+impl Div for F8 {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        // `vdivps`: IEEE division, correctly rounded, as wide's AVX2 backend.
+        // SAFETY: see the module docs.
+        F8(unsafe { _mm256_div_ps(self.0, o.0) })
     }
 }
 
@@ -247,48 +258,57 @@ unsafe fn xcr0() -> u64 {
     unsafe { core::arch::x86_64::_xgetbv(0) }
 }
 
-/// Runs `$body` (which names the lane type `$L`) in an AVX2 function if AVX2 is available;
-/// `true` if it ran.
+/// Runs `$body` in an AVX2 function if AVX2 is available; `true` if it ran. The body names
+/// its lanes through the bounds (`<Dim<N> as Avx2Lanes>::L`).
 macro_rules! on_avx2 {
-    ($(#[$m:meta])* fn $try:ident / $entry:ident <$n:ident> ($($arg:ident: $t:ty),*) where $bound:path;
-     $L:ident => $body:expr) => {
+    ($(#[$m:meta])* fn $try:ident / $entry:ident <$(const $g:ident: $gt:ty),*> ($($arg:ident: $t:ty),*)
+     where [$($w:tt)*] => $body:expr) => {
         $(#[$m])*
         #[inline]
-        pub(crate) fn $try<const $n: usize>($($arg: $t),*) -> bool
+        pub(crate) fn $try<$(const $g: $gt),*>($($arg: $t),*) -> bool
         where
-            Dim<$n>: $bound,
+            $($w)*
         {
             if !available() {
                 return false;
             }
             // SAFETY: `available()` found AVX2 on this CPU and operating system.
-            unsafe { $entry::<$n>($($arg),*) };
+            unsafe { $entry::<$($g),*>($($arg),*) };
             true
         }
 
         #[target_feature(enable = "avx2")]
-        fn $entry<const $n: usize>($($arg: $t),*)
+        fn $entry<$(const $g: $gt),*>($($arg: $t),*)
         where
-            Dim<$n>: $bound,
+            $($w)*
         {
-            type $L<const $n: usize> = <Dim<$n> as $bound>::L;
             $body
         }
     };
 }
 
 on_avx2! {
-    /// The batch fill of `noise` on AVX2.
-    fn try_noise_points / noise_points_avx2<N>(hash: HashSource, off: [u32; 4], inputs: [&[f32]; N], out: &mut [f32])
-        where Avx2Lanes;
-    L => crate::fill::noise_points::<L<N>, N>(hash, off, inputs, out)
+    /// The batch fill of `noise` (with `D`, and its gradient) on AVX2.
+    fn try_noise_points / noise_points_avx2<const N: usize, const G: usize, const D: bool>(
+        hash: HashSource, off: [u32; 4], inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G])
+        where [Dim<N>: Avx2Lanes, NoiseFields<D>: NoiseFieldsFor<N, G>]
+    => crate::fill::noise_points::<<Dim<N> as Avx2Lanes>::L, N, G, D>(hash, off, inputs, out, grads)
 }
 
 on_avx2! {
-    /// The batch fill of a fractal on AVX2.
-    fn try_fractal_points / fractal_points_avx2<N>(f: &Fractal, inputs: [&[f32]; N], out: &mut [f32])
-        where Avx2Lanes;
-    L => crate::fractal::fractal_points::<L<N>, N>(f, inputs, out)
+    /// The batch fill of a fractal (with `D`, and its gradient) on AVX2.
+    fn try_fractal_points / fractal_points_avx2<const N: usize, const G: usize, const D: bool>(
+        f: &Fractal, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G])
+        where [Dim<N>: Avx2Lanes, FractalFields<D>: FractalFieldsFor<N, G>]
+    => crate::fractal::fractal_points::<<Dim<N> as Avx2Lanes>::L, N, G, D>(f, inputs, out, grads)
+}
+
+on_avx2! {
+    /// The grid fill of a fractal with its gradient on AVX2 (the batch lanes, row by row).
+    fn try_fractal_grid_d / fractal_grid_d_avx2<const N: usize>(
+        f: &Fractal, grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N])
+        where [Dim<N>: Avx2Lanes, FractalFields<true>: FractalFieldsFor<N, N>]
+    => crate::fractal::fractal_grid_d::<<Dim<N> as Avx2Lanes>::L, N>(f, grid, out, grads)
 }
 
 /// The grid lanes on the AVX2 path: one `F8`, as on an x86-64-v3 build.
@@ -305,16 +325,24 @@ where
 
 on_avx2! {
     /// The grid fill of `noise` on AVX2.
-    fn try_noise_grid / noise_grid_avx2<N>(hash: HashSource, off: [u32; 4], grid: &Grid<N>, out: &mut [f32])
-        where Avx2Grid;
-    L => crate::grid::noise_grid::<L<N>, N>(hash, off, grid, out)
+    fn try_noise_grid / noise_grid_avx2<const N: usize>(hash: HashSource, off: [u32; 4], grid: &Grid<N>, out: &mut [f32])
+        where [Dim<N>: Avx2Grid]
+    => crate::grid::noise_grid::<<Dim<N> as Avx2Grid>::L, N>(hash, off, grid, out)
+}
+
+on_avx2! {
+    /// The grid fill with derivatives on AVX2 (the batch lanes, row by row).
+    fn try_noise_grid_d / noise_grid_d_avx2<const N: usize>(
+        hash: HashSource, off: [u32; 4], grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N])
+        where [Dim<N>: Avx2Lanes, NoiseFields<true>: NoiseFieldsFor<N, N>]
+    => crate::grid::noise_grid_d::<<Dim<N> as Avx2Lanes>::L, N>(hash, off, grid, out, grads)
 }
 
 on_avx2! {
     /// The grid fill of a fractal on AVX2.
-    fn try_fractal_grid / fractal_grid_avx2<N>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
-        where Avx2Grid;
-    L => crate::fractal::fractal_grid::<L<N>, N>(f, grid, out)
+    fn try_fractal_grid / fractal_grid_avx2<const N: usize>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
+        where [Dim<N>: Avx2Grid, FractalFields<false>: FractalFieldsFor<N, 0>]
+    => crate::fractal::fractal_grid::<<Dim<N> as Avx2Grid>::L, N>(f, grid, out)
 }
 
 #[cfg(test)]

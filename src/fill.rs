@@ -1,4 +1,10 @@
 //! Batch fills over structure-of-arrays slices, on the widest lanes the build has.
+//!
+//! The public fills (here, in `grid`, `modified` and `fractal`) are deliberately not
+//! `#[inline]`: each one pulls in every lane width, hash source and dispatch target, and an
+//! `#[inline]` function is compiled again in every crate that calls it. With them inline,
+//! one release build of the tests took 26 minutes; a call per fill costs nothing next to
+//! the fill.
 
 use core::fmt;
 
@@ -110,8 +116,13 @@ pub struct LengthMismatch {
     pub inputs: [usize; 4],
     /// How many of `inputs` are used (the dimension).
     pub dims: usize,
-    /// The length of the output slice.
+    /// The length of the output slice (the values).
     pub out: usize,
+    /// The lengths of the gradient output slices (`d/dx`, `d/dy`, ...) of a fill with
+    /// derivatives.
+    pub grads: [usize; 4],
+    /// How many of `grads` are used (0 for a fill of values only).
+    pub grad_count: usize,
 }
 
 impl HashSource {
@@ -149,24 +160,32 @@ impl fmt::Display for LengthMismatch {
         for (name, len) in NAMES.iter().zip(&self.inputs).take(self.dims) {
             write!(f, " {name} {len},")?;
         }
-        write!(f, " out {}", self.out)
+        write!(f, " out {}", self.out)?;
+        const GRADS: [&str; 4] = ["d/dx", "d/dy", "d/dz", "d/dw"];
+        for (name, len) in GRADS.iter().zip(&self.grads).take(self.grad_count) {
+            write!(f, ", {name} {len}")?;
+        }
+        Ok(())
     }
 }
 
 impl core::error::Error for LengthMismatch {}
 
-/// Checks that all inputs and the output have one length.
+/// Checks that all inputs, the output and the gradient outputs have one length.
 #[inline]
-pub(crate) fn check_lengths<const N: usize>(
+pub(crate) fn check_lengths<const N: usize, const G: usize>(
     function: &'static str,
     inputs: [&[f32]; N],
     out: usize,
+    grads: [usize; G],
 ) -> Result<(), LengthMismatch> {
     let mut lens = [0; 4];
     for (l, s) in lens.iter_mut().zip(inputs) {
         *l = s.len();
     }
-    if inputs.iter().all(|s| s.len() == out) {
+    let mut glens = [0; 4];
+    glens[..G].copy_from_slice(&grads);
+    if inputs.iter().all(|s| s.len() == out) && grads.iter().all(|&g| g == out) {
         Ok(())
     } else {
         Err(LengthMismatch {
@@ -174,26 +193,40 @@ pub(crate) fn check_lengths<const N: usize>(
             inputs: lens,
             dims: N,
             out,
+            grads: glens,
+            grad_count: G,
         })
     }
 }
 
-/// What a batch fill evaluates at a vector of points. A trait with an always-inlined
-/// method, not a closure: a closure body is a function of its own that the compiler may keep
-/// out of line, and on the AVX2 path (`avx2.rs`) everything must be inlined into the
-/// `#[target_feature]` entry function for its intrinsics to be inlined.
-pub(crate) trait PointField<L, const N: usize> {
-    fn eval(&self, p: [L; N]) -> L;
+/// The lengths of gradient output slices.
+#[inline(always)]
+pub(crate) fn lens<const G: usize>(grads: &[&mut [f32]; G]) -> [usize; G] {
+    let mut l = [0; G];
+    for (l, g) in l.iter_mut().zip(grads) {
+        *l = g.len();
+    }
+    l
 }
 
-/// The noise itself, with hash strategy `S` and a seed's lattice offsets; `SEEDED` false
-/// means offsets of 0, as a constant, so that the unseeded fills do no index shift at all.
-pub(crate) struct NoiseField<S, const SEEDED: bool> {
+/// What a batch fill evaluates at a vector of points: a value and `G` more outputs (the
+/// gradient components of a fill with derivatives; none for a fill of values). A trait
+/// with an always-inlined method, not a closure: a closure body is a function of its own
+/// that the compiler may keep out of line, and on the AVX2 path (`avx2.rs`) everything must
+/// be inlined into the `#[target_feature]` entry function for its intrinsics to be inlined.
+pub(crate) trait PointField<L, const N: usize, const G: usize> {
+    fn eval(&self, p: [L; N]) -> (L, [L; G]);
+}
+
+/// The noise itself, with hash strategy `S`, a seed's lattice offsets and, with `D`, its
+/// gradient; `SEEDED` false means offsets of 0, as a constant, so that the unseeded fills
+/// do no index shift at all.
+pub(crate) struct NoiseField<S, const SEEDED: bool, const D: bool> {
     off: [u32; 4],
     strategy: core::marker::PhantomData<S>,
 }
 
-impl<S, const SEEDED: bool> NoiseField<S, SEEDED> {
+impl<S, const SEEDED: bool, const D: bool> NoiseField<S, SEEDED, D> {
     #[inline(always)]
     pub(crate) fn new(off: [u32; 4]) -> Self {
         NoiseField {
@@ -201,24 +234,39 @@ impl<S, const SEEDED: bool> NoiseField<S, SEEDED> {
             strategy: core::marker::PhantomData,
         }
     }
-}
 
-impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointField<L, N>
-    for NoiseField<S, SEEDED>
-{
     #[inline(always)]
-    fn eval(&self, p: [L; N]) -> L {
-        kernel::noise::<L, S, N>(p, if SEEDED { Some(&self.off) } else { None })
+    fn off(&self) -> Option<&[u32; 4]> {
+        if SEEDED { Some(&self.off) } else { None }
     }
 }
 
-/// `out[i] = field(inputs[..][i])` on `L` lanes; the last partial vector is padded with
-/// zeros and only its real lanes are written. Lengths must have been checked.
+impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointField<L, N, 0>
+    for NoiseField<S, SEEDED, false>
+{
+    #[inline(always)]
+    fn eval(&self, p: [L; N]) -> (L, [L; 0]) {
+        (kernel::noise::<L, S, N>(p, self.off()), [])
+    }
+}
+
+impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointField<L, N, N>
+    for NoiseField<S, SEEDED, true>
+{
+    #[inline(always)]
+    fn eval(&self, p: [L; N]) -> (L, [L; N]) {
+        kernel::noise_d::<L, S, N>(p, self.off())
+    }
+}
+
+/// `out[i], grads[..][i] = field(inputs[..][i])` on `L` lanes; the last partial vector is
+/// padded with zeros and only its real lanes are written. Lengths must have been checked.
 #[inline(always)]
-pub(crate) fn fill_points<L: Lane, const N: usize>(
+pub(crate) fn fill_points<L: Lane, const N: usize, const G: usize>(
     inputs: [&[f32]; N],
     out: &mut [f32],
-    field: &impl PointField<L, N>,
+    grads: &mut [&mut [f32]; G],
+    field: &impl PointField<L, N, G>,
 ) {
     let w = L::LANES;
     let n = out.len();
@@ -228,7 +276,11 @@ pub(crate) fn fill_points<L: Lane, const N: usize>(
         for k in 0..N {
             p[k] = L::load(&inputs[k][i..]);
         }
-        field.eval(p).store(&mut out[i..]);
+        let (v, g) = field.eval(p);
+        v.store(&mut out[i..]);
+        for k in 0..G {
+            g[k].store(&mut grads[k][i..]);
+        }
         i += w;
     }
     if i < n {
@@ -242,62 +294,122 @@ pub(crate) fn fill_points<L: Lane, const N: usize>(
             p[k] = L::load(&buf[k]);
         }
         let mut o = [0f32; MAX_LANES];
-        field.eval(p).store(&mut o);
+        let (v, g) = field.eval(p);
+        v.store(&mut o);
         out[i..].copy_from_slice(&o[..rem]);
+        for k in 0..G {
+            g[k].store(&mut o);
+            grads[k][i..].copy_from_slice(&o[..rem]);
+        }
     }
 }
 
-/// `noise` of dimension `N` at every point of the inputs, with the chosen hash source and
-/// a seed's lattice offsets.
+/// `noise` (and with `D` its gradient, `G = N` outputs) of dimension `N` at every point of
+/// the inputs, with the chosen hash source and a seed's lattice offsets.
 #[inline(always)]
-pub(crate) fn fill_noise<const N: usize>(
+pub(crate) fn fill_noise<const N: usize, const G: usize, const D: bool>(
     function: &'static str,
     hash: HashSource,
     off: [u32; 4],
     inputs: [&[f32]; N],
     out: &mut [f32],
+    mut grads: [&mut [f32]; G],
 ) -> Result<(), LengthMismatch>
 where
     Dim<N>: BatchLanes,
+    NoiseFields<D>: NoiseFieldsFor<N, G>,
 {
-    check_lengths(function, inputs, out.len())?;
+    check_lengths(function, inputs, out.len(), lens(&grads))?;
     #[cfg(all(
         feature = "runtime-dispatch",
         target_arch = "x86_64",
         not(target_feature = "avx2")
     ))]
-    if crate::avx2::try_noise_points(hash, off, inputs, out) {
+    if crate::avx2::try_noise_points::<N, G, D>(hash, off, inputs, out, &mut grads) {
         return Ok(());
     }
-    noise_points::<<Dim<N> as BatchLanes>::L, N>(hash, off, inputs, out);
+    noise_points::<<Dim<N> as BatchLanes>::L, N, G, D>(hash, off, inputs, out, &mut grads);
     Ok(())
 }
 
-/// The batch fill of `noise` on lanes `L`. Lengths must have been checked.
+/// The four `NoiseField`s of a value (`D` false, no extra outputs) or derivative (`D` true,
+/// `N` gradient outputs) fill, as one bound.
+pub(crate) struct NoiseFields<const D: bool>;
+
+/// `NoiseField<S, SEEDED, D>` is a `PointField<L, N, G>` for every hash source, seeding
+/// and lanes.
+pub(crate) trait NoiseFieldsFor<const N: usize, const G: usize> {
+    /// Runs `fill_points` with the field of `hash` and `off`.
+    fn run<L: Lane>(
+        hash: HashSource,
+        off: [u32; 4],
+        inputs: [&[f32]; N],
+        out: &mut [f32],
+        grads: &mut [&mut [f32]; G],
+    );
+}
+
+macro_rules! noise_fields {
+    ($d:literal, $g:tt) => {
+        impl<const N: usize> NoiseFieldsFor<N, $g> for NoiseFields<$d> {
+            #[inline(always)]
+            fn run<L: Lane>(
+                hash: HashSource,
+                off: [u32; 4],
+                inputs: [&[f32]; N],
+                out: &mut [f32],
+                grads: &mut [&mut [f32]; $g],
+            ) {
+                // (Measured: with the offsets a run-time value in the unseeded fills too,
+                // `fill3` cost 50.1 instead of 47.9 instructions per sample; `cargo bench
+                // --bench instructions`.)
+                let seeded = kernel::seed_offsets(&off).is_some();
+                match (hash, seeded) {
+                    (HashSource::Compute, false) => fill_points::<L, N, _>(
+                        inputs,
+                        out,
+                        grads,
+                        &NoiseField::<Compute, false, $d>::new(off),
+                    ),
+                    (HashSource::Compute, true) => fill_points::<L, N, _>(
+                        inputs,
+                        out,
+                        grads,
+                        &NoiseField::<Compute, true, $d>::new(off),
+                    ),
+                    (HashSource::Table, false) => fill_points::<L, N, _>(
+                        inputs,
+                        out,
+                        grads,
+                        &NoiseField::<Table, false, $d>::new(off),
+                    ),
+                    (HashSource::Table, true) => fill_points::<L, N, _>(
+                        inputs,
+                        out,
+                        grads,
+                        &NoiseField::<Table, true, $d>::new(off),
+                    ),
+                }
+            }
+        }
+    };
+}
+noise_fields!(false, 0);
+noise_fields!(true, N);
+
+/// The batch fill of `noise` (with `D`, and its gradient) on lanes `L`. Lengths must have
+/// been checked.
 #[inline(always)]
-pub(crate) fn noise_points<L: Lane, const N: usize>(
+pub(crate) fn noise_points<L: Lane, const N: usize, const G: usize, const D: bool>(
     hash: HashSource,
     off: [u32; 4],
     inputs: [&[f32]; N],
     out: &mut [f32],
-) {
-    // (Measured: with the offsets a run-time value in the unseeded fills too, `fill3`
-    // cost 50.1 instead of 47.9 instructions per sample; `cargo bench --bench instructions`.)
-    let seeded = kernel::seed_offsets(&off).is_some();
-    match (hash, seeded) {
-        (HashSource::Compute, false) => {
-            fill_points::<L, N>(inputs, out, &NoiseField::<Compute, false>::new(off))
-        }
-        (HashSource::Compute, true) => {
-            fill_points::<L, N>(inputs, out, &NoiseField::<Compute, true>::new(off))
-        }
-        (HashSource::Table, false) => {
-            fill_points::<L, N>(inputs, out, &NoiseField::<Table, false>::new(off))
-        }
-        (HashSource::Table, true) => {
-            fill_points::<L, N>(inputs, out, &NoiseField::<Table, true>::new(off))
-        }
-    }
+    grads: &mut [&mut [f32]; G],
+) where
+    NoiseFields<D>: NoiseFieldsFor<N, G>,
+{
+    <NoiseFields<D> as NoiseFieldsFor<N, G>>::run::<L>(hash, off, inputs, out, grads);
 }
 
 macro_rules! fill_fns {
@@ -308,19 +420,19 @@ macro_rules! fill_fns {
         /// Uses the widest lanes the build has; every value equals the scalar reference bit
         /// for bit, tails included. All slices must have the same length (any length,
         /// including 0), else nothing is written and [`LengthMismatch`] names the lengths.
-        #[inline]
+        // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
         pub fn $fill($($x: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-            fill_noise(stringify!($fill), HashSource::default(), [0; 4], [$($x),+], out)
+            fill_noise::<_, 0, false>(stringify!($fill), HashSource::default(), [0; 4], [$($x),+], out, [])
         }
 
         #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
-        #[inline]
+        // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
         pub fn $with(
             hash: HashSource,
             $($x: &[f32],)+
             out: &mut [f32],
         ) -> Result<(), LengthMismatch> {
-            fill_noise(stringify!($with), hash, [0; 4], [$($x),+], out)
+            fill_noise::<_, 0, false>(stringify!($with), hash, [0; 4], [$($x),+], out, [])
         }
     )*};
 }

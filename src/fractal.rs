@@ -2,8 +2,9 @@
 
 use crate::fill::{
     BatchLanes, Dim, HashSource, LengthMismatch, PointField, Widest, check_lengths, fill_points,
+    lens,
 };
-use crate::grid::{Emit, Grid, GridMismatch, GridScratch, grid_engine};
+use crate::grid::{ChunkFill, Emit, Grid, GridMismatch, GridScratch, grid_chunks, grid_engine};
 use crate::hash::offsets;
 use crate::kernel::{self, Compute, Table};
 use crate::lane::Lane;
@@ -24,6 +25,12 @@ pub enum FractalKind {
     /// normalized to `[0, 1]` (1 on the ridges, where the noise crosses zero). No
     /// inter-octave weighting, so every octave is independent.
     Ridged,
+    /// Derivative-damped fBm (Inigo Quilez's terrain): each octave's noise divided by
+    /// `1 + |D|^2`, with `D` the sum of the octave gradients so far (this one included),
+    /// normalized like fBm to `[-1, 1]`. Slopes flatten the finer octaves, which gives
+    /// eroded-looking terrain. Its `eval_d` gradient is NaN (it would need the noise's
+    /// second derivatives).
+    DampedFbm,
 }
 
 /// A sum of noise octaves, evaluated identically (bit for bit) on the scalar, lane, batch
@@ -40,7 +47,29 @@ pub enum FractalKind {
 /// result = clamp(sum * (1 / (B * total)))  (B = N/2; B = 1 for Ridged)
 /// ```
 ///
-/// clamped to the stated range (`[-1, 1]` for fBm, `[0, 1]` otherwise), which absorbs the
+/// For [`DampedFbm`](FractalKind::DampedFbm) the term is, with `(n_o, g_o) = noiseN_d(p *
+/// freq_o)` and `D` starting at 0 on every axis,
+///
+/// ```text
+/// D_k = D_k + g_o,k  (every axis k);  dd = ((D_0*D_0 + D_1*D_1) + D_2*D_2) + D_3*D_3
+/// term_o = n_o / (1 + dd)
+/// ```
+///
+/// and it is normalized like fBm. The gradient (`evalN_d`, `fillN_d`, `fill_gridN_d`) is
+/// the chain rule through each octave's frequency, summed in octave order and normalized,
+/// with `sgn(n)` the sign bit of `n_o` applied to `g`:
+///
+/// ```text
+/// c_o = amp_o * freq_o                          (one binary32 product)
+/// Fbm: c_o;  Turbulence: c_o, on sgn(n)*g;  Ridged: c_o * (r_o * (-2 * (2/N))), on sgn(n)*g
+/// grad_k = 0; for o in 0..octaves: grad_k = grad_k + c_o * g_o,k
+/// gradient_k = grad_k * (1 / (B * total))
+/// ```
+///
+/// (`r_o = 1 - |n_o| * (2/N)`; the gradient is the one of the unclamped `sum * norm`; NaN
+/// for `DampedFbm`). The value of the `_d` functions has the bits of the value functions.
+///
+/// The result is clamped to the stated range (`[-1, 1]` for fBm, `[0, 1]` otherwise), which absorbs the
 /// rounding of the sum. NaN or infinite coordinates give NaN, and so does a finite
 /// coordinate whose product with an octave's frequency overflows. `octaves == 0` gives 0;
 /// octaves above [`MAX_OCTAVES`] count as that many.
@@ -163,7 +192,7 @@ impl Fractal {
         };
         (
             norm,
-            if self.kind == FractalKind::Fbm {
+            if matches!(self.kind, FractalKind::Fbm | FractalKind::DampedFbm) {
                 -1.0
             } else {
                 0.0
@@ -172,11 +201,12 @@ impl Fractal {
     }
 }
 
-/// The term an octave contributes.
+/// The term an octave contributes (for `DampedFbm`, the undamped noise: the damping needs
+/// the gradient and is applied by [`eval_carry`]).
 #[inline(always)]
 fn term<L: Lane, const N: usize>(kind: FractalKind, n: L) -> L {
     match kind {
-        FractalKind::Fbm => n,
+        FractalKind::Fbm | FractalKind::DampedFbm => n,
         FractalKind::Turbulence => n.abs(),
         FractalKind::Ridged => {
             let r = L::splat(1.0) - n.abs() * L::splat(2.0 / N as f32);
@@ -185,15 +215,16 @@ fn term<L: Lane, const N: usize>(kind: FractalKind, n: L) -> L {
     }
 }
 
-/// A fractal at a vector of points, with hash strategy `S` (see [`PointField`]).
-struct FractalField<'a, S> {
+/// A fractal at a vector of points, with hash strategy `S`, and with `D` its gradient
+/// (see [`PointField`]).
+struct FractalField<'a, S, const D: bool> {
     f: &'a Fractal,
     scale: (f32, f32),
     off: [u32; 4],
     strategy: core::marker::PhantomData<S>,
 }
 
-impl<'a, S> FractalField<'a, S> {
+impl<'a, S, const D: bool> FractalField<'a, S, D> {
     #[inline(always)]
     fn new(f: &'a Fractal, scale: (f32, f32)) -> Self {
         FractalField {
@@ -205,10 +236,24 @@ impl<'a, S> FractalField<'a, S> {
     }
 }
 
-impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N> for FractalField<'_, S> {
+impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, 0>
+    for FractalField<'_, S, false>
+{
     #[inline(always)]
-    fn eval(&self, p: [L; N]) -> L {
-        eval::<L, S, N>(self.f, self.scale, &self.off, p)
+    fn eval(&self, p: [L; N]) -> (L, [L; 0]) {
+        (
+            eval_carry::<L, S, N, false>(self.f, self.scale, &self.off, p).0,
+            [],
+        )
+    }
+}
+
+impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, N>
+    for FractalField<'_, S, true>
+{
+    #[inline(always)]
+    fn eval(&self, p: [L; N]) -> (L, [L; N]) {
+        eval_carry::<L, S, N, true>(self.f, self.scale, &self.off, p)
     }
 }
 
@@ -233,75 +278,183 @@ fn finish<L: Lane>(norm: f32, lo: f32, sum: L) -> L {
     L::select_lt(r, L::splat(lo), L::splat(lo), r)
 }
 
-/// The fractal at `p` on lanes `L` (every path but the grid, which sums octave by octave
-/// with the same operations).
+/// The fractal at `p` on lanes `L` and, with `D`, its gradient (every path but the value
+/// grid, which sums octave by octave with the same operations). The order of operations is
+/// the one of [`Fractal`]'s docs.
 #[inline(always)]
-fn eval<L: Lane, S: kernel::Strategy, const N: usize>(
+fn eval_carry<L: Lane, S: kernel::Strategy, const N: usize, const D: bool>(
     f: &Fractal,
     (norm, lo): (f32, f32),
     off: &[u32; 4],
     p: [L; N],
-) -> L {
-    let mut sum = L::splat(0.0);
+) -> (L, [L; N]) {
+    let zero = L::splat(0.0);
+    let off = kernel::seed_offsets(off);
+    let damped = f.kind == FractalKind::DampedFbm;
+    let mut sum = zero;
+    let mut grad = [zero; N];
+    let mut acc = [zero; N];
     for (freq, amp) in f.octave_params() {
         let mut q = p;
         for c in &mut q {
             *c = *c * L::splat(freq);
         }
-        let n = kernel::noise::<L, S, N>(q, kernel::seed_offsets(off));
-        sum = sum + L::splat(amp) * term::<L, N>(f.kind, n);
+        let (n, g) = if D || damped {
+            kernel::noise_d::<L, S, N>(q, off)
+        } else {
+            (kernel::noise::<L, S, N>(q, off), [zero; N])
+        };
+        let t = if damped {
+            // Quilez's damping: the octave gradients accumulated so far (this one included),
+            // `n / (1 + |acc|^2)`.
+            let mut dd = zero;
+            for k in 0..N {
+                acc[k] = acc[k] + g[k];
+                dd = if k == 0 {
+                    acc[0] * acc[0]
+                } else {
+                    dd + acc[k] * acc[k]
+                };
+            }
+            n / (L::splat(1.0) + dd)
+        } else {
+            term::<L, N>(f.kind, n)
+        };
+        sum = sum + L::splat(amp) * t;
+        if D {
+            // d term / d p = c * (+-g): the chain rule through the octave's frequency.
+            let sign = L::bit_to_sign(n.to_bits(), 31);
+            let c = L::splat(amp * freq);
+            let c = match f.kind {
+                FractalKind::Fbm | FractalKind::Turbulence => c,
+                FractalKind::Ridged => {
+                    let r = L::splat(1.0) - n.abs() * L::splat(2.0 / N as f32);
+                    c * (r * L::splat(-2.0 * (2.0 / N as f32)))
+                }
+                FractalKind::DampedFbm => L::splat(f32::NAN),
+            };
+            for k in 0..N {
+                let gk = if f.kind == FractalKind::Fbm {
+                    g[k]
+                } else {
+                    g[k].flip(sign)
+                };
+                grad[k] = grad[k] + c * gk;
+            }
+        }
     }
-    finish(norm, lo, sum)
+    if D {
+        for d in &mut grad {
+            *d = *d * L::splat(norm);
+        }
+    }
+    (finish(norm, lo, sum), grad)
 }
 
 #[inline(always)]
-fn eval_with<L: Lane, const N: usize>(f: &Fractal, p: [L; N]) -> L {
+fn eval_with<L: Lane, const N: usize, const D: bool>(f: &Fractal, p: [L; N]) -> (L, [L; N]) {
     let off = offsets(f.seed);
     match f.hash {
-        HashSource::Compute => eval::<L, Compute, N>(f, f.scale(N), &off, p),
-        HashSource::Table => eval::<L, Table, N>(f, f.scale(N), &off, p),
+        HashSource::Compute => eval_carry::<L, Compute, N, D>(f, f.scale(N), &off, p),
+        HashSource::Table => eval_carry::<L, Table, N, D>(f, f.scale(N), &off, p),
     }
 }
 
 #[inline(always)]
-fn fill_with<const N: usize>(
+fn fill_with<const N: usize, const G: usize, const D: bool>(
     f: &Fractal,
     function: &'static str,
     inputs: [&[f32]; N],
     out: &mut [f32],
+    mut grads: [&mut [f32]; G],
 ) -> Result<(), LengthMismatch>
 where
     Dim<N>: BatchLanes,
+    FractalFields<D>: FractalFieldsFor<N, G>,
 {
-    check_lengths(function, inputs, out.len())?;
+    check_lengths(function, inputs, out.len(), lens(&grads))?;
     #[cfg(all(
         feature = "runtime-dispatch",
         target_arch = "x86_64",
         not(target_feature = "avx2")
     ))]
-    if crate::avx2::try_fractal_points(f, inputs, out) {
+    if crate::avx2::try_fractal_points::<N, G, D>(f, inputs, out, &mut grads) {
         return Ok(());
     }
-    fractal_points::<<Dim<N> as BatchLanes>::L, N>(f, inputs, out);
+    fractal_points::<<Dim<N> as BatchLanes>::L, N, G, D>(f, inputs, out, &mut grads);
     Ok(())
 }
 
-/// The batch fill of a fractal on lanes `L`. Lengths must have been checked.
+/// The value (`D` false, no extra outputs) or derivative (`D` true, `N` gradient outputs)
+/// fields of a fractal, as one bound.
+pub(crate) struct FractalFields<const D: bool>;
+
+/// Runs `fill_points` with the fractal field of each hash source.
+pub(crate) trait FractalFieldsFor<const N: usize, const G: usize> {
+    fn run<L: Lane>(f: &Fractal, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G]);
+}
+
+macro_rules! fractal_fields {
+    ($d:literal, $g:tt) => {
+        impl<const N: usize> FractalFieldsFor<N, $g> for FractalFields<$d> {
+            #[inline(always)]
+            fn run<L: Lane>(
+                f: &Fractal,
+                inputs: [&[f32]; N],
+                out: &mut [f32],
+                grads: &mut [&mut [f32]; $g],
+            ) {
+                // The normalization once per call, not once per vector.
+                let scale = f.scale(N);
+                match f.hash {
+                    HashSource::Compute => fill_points::<L, N, _>(
+                        inputs,
+                        out,
+                        grads,
+                        &FractalField::<Compute, $d>::new(f, scale),
+                    ),
+                    HashSource::Table => fill_points::<L, N, _>(
+                        inputs,
+                        out,
+                        grads,
+                        &FractalField::<Table, $d>::new(f, scale),
+                    ),
+                }
+            }
+        }
+    };
+}
+fractal_fields!(false, 0);
+fractal_fields!(true, N);
+
+/// The batch fill of a fractal (with `D`, and its gradient) on lanes `L`. Lengths must
+/// have been checked.
 #[inline(always)]
-pub(crate) fn fractal_points<L: Lane, const N: usize>(
+pub(crate) fn fractal_points<L: Lane, const N: usize, const G: usize, const D: bool>(
     f: &Fractal,
     inputs: [&[f32]; N],
     out: &mut [f32],
-) {
-    // The normalization once per call, not once per vector.
-    let scale = f.scale(N);
-    match f.hash {
-        HashSource::Compute => {
-            fill_points::<L, N>(inputs, out, &FractalField::<Compute>::new(f, scale))
-        }
-        HashSource::Table => {
-            fill_points::<L, N>(inputs, out, &FractalField::<Table>::new(f, scale))
-        }
+    grads: &mut [&mut [f32]; G],
+) where
+    FractalFields<D>: FractalFieldsFor<N, G>,
+{
+    <FractalFields<D> as FractalFieldsFor<N, G>>::run::<L>(f, inputs, out, grads);
+}
+
+/// A fractal's batch fill on one chunk of a grid row.
+struct FractalChunk<'a, L, const D: bool> {
+    f: &'a Fractal,
+    lanes: core::marker::PhantomData<L>,
+}
+
+impl<L: Lane, const N: usize, const G: usize, const D: bool> ChunkFill<N, G>
+    for FractalChunk<'_, L, D>
+where
+    FractalFields<D>: FractalFieldsFor<N, G>,
+{
+    #[inline(always)]
+    fn fill(&self, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G]) {
+        fractal_points::<L, N, G, D>(self.f, inputs, out, grads);
     }
 }
 
@@ -328,13 +481,67 @@ where
     Ok(())
 }
 
+#[inline(always)]
+fn fill_grid_with_d<const N: usize>(
+    f: &Fractal,
+    function: &'static str,
+    grid: &Grid<N>,
+    out: &mut [f32],
+    mut grads: [&mut [f32]; N],
+) -> Result<(), GridMismatch>
+where
+    Dim<N>: BatchLanes,
+    FractalFields<true>: FractalFieldsFor<N, N>,
+{
+    grid.check_all(function, out.len(), lens(&grads))?;
+    #[cfg(all(
+        feature = "runtime-dispatch",
+        target_arch = "x86_64",
+        not(target_feature = "avx2")
+    ))]
+    if crate::avx2::try_fractal_grid_d::<N>(f, grid, out, &mut grads) {
+        return Ok(());
+    }
+    fractal_grid_d::<<Dim<N> as BatchLanes>::L, N>(f, grid, out, &mut grads);
+    Ok(())
+}
+
+/// The grid fill of a fractal with its gradient on lanes `L` (row by row through the batch
+/// fill). Lengths must have been checked.
+#[inline(always)]
+pub(crate) fn fractal_grid_d<L: Lane, const N: usize>(
+    f: &Fractal,
+    grid: &Grid<N>,
+    out: &mut [f32],
+    grads: &mut [&mut [f32]; N],
+) where
+    FractalFields<true>: FractalFieldsFor<N, N>,
+{
+    let job = FractalChunk::<L, true> {
+        f,
+        lanes: core::marker::PhantomData,
+    };
+    grid_chunks(grid, out, grads, &job);
+}
+
 /// The grid fill of a fractal on lanes `L`. Lengths must have been checked.
 #[inline(always)]
 pub(crate) fn fractal_grid<L: Lane, const N: usize>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
 where
     Dim<N>: GridScratch,
+    FractalFields<false>: FractalFieldsFor<N, 0>,
 {
     let kind = f.kind;
+    if kind == FractalKind::DampedFbm {
+        // The damping needs every octave's gradient at the sample: the batch path, row by
+        // row (the grid engine computes values only).
+        let job = FractalChunk::<L, false> {
+            f,
+            lanes: core::marker::PhantomData,
+        };
+        grid_chunks(grid, out, &mut [], &job);
+        return;
+    }
     let off = offsets(f.seed);
     out.fill(0.0);
     for (freq, amp) in f.octave_params() {
@@ -358,13 +565,14 @@ where
 }
 
 macro_rules! fractal_methods {
-    ($($dim:literal: [$($x:ident),+] $eval:ident $e4:ident $e8:ident $fill:ident $grid:ident;)*) => {
+    ($($dim:literal: [$($x:ident $xs:ident),+] $eval:ident $e4:ident $e8:ident $eval_d:ident
+        $fill:ident $fill_d:ident $grid:ident $grid_d:ident;)*) => {
         impl Fractal {$(
             #[doc = concat!("The fractal of ", $dim, "D noise at one point.")]
             #[inline]
             #[must_use]
             pub fn $eval(&self, $($x: f32),+) -> f32 {
-                eval_with::<f32, $dim>(self, [$($x),+])
+                eval_with::<f32, $dim, false>(self, [$($x),+]).0
             }
 
             #[doc = concat!("The fractal of ", $dim, "D noise on 4 lanes (same bits as [`Fractal::",
@@ -372,7 +580,7 @@ macro_rules! fractal_methods {
             #[inline]
             #[must_use]
             pub fn $e4(&self, $($x: wide::f32x4),+) -> wide::f32x4 {
-                eval_with::<wide::f32x4, $dim>(self, [$($x),+])
+                eval_with::<wide::f32x4, $dim, false>(self, [$($x),+]).0
             }
 
             #[doc = concat!("The fractal of ", $dim, "D noise on 8 lanes (same bits as [`Fractal::",
@@ -380,30 +588,82 @@ macro_rules! fractal_methods {
             #[inline]
             #[must_use]
             pub fn $e8(&self, $($x: wide::f32x8),+) -> wide::f32x8 {
-                eval_with::<wide::f32x8, $dim>(self, [$($x),+])
+                eval_with::<wide::f32x8, $dim, false>(self, [$($x),+]).0
+            }
+
+            #[doc = concat!("The fractal of ", $dim, "D noise and its gradient `(value, [d/dx, ..])` \
+                at one point or on 4 or 8 lanes; the value has the bits of [`Fractal::", stringify!($eval),
+                "`], the gradient is the one of the type's docs (NaN components for `DampedFbm`).")]
+            #[inline]
+            #[must_use]
+            pub fn $eval_d<L: crate::Lanes>(&self, $($x: L),+) -> (L, [L; $dim]) {
+                eval_with::<L, $dim, true>(self, [$($x),+])
             }
 
             #[doc = concat!("Fills `out[i]` with the fractal at the `i`-th point of the inputs, as [`",
                 "fill", stringify!($dim), "`](crate::fill", stringify!($dim), ") does for noise.")]
-            #[inline]
-            pub fn $fill(&self, $($x: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-                fill_with::<$dim>(self, concat!("Fractal::", stringify!($fill)), [$($x),+], out)
+            ///
+            /// # Errors
+            ///
+            /// [`LengthMismatch`] if the slices differ in length; nothing is written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            pub fn $fill(&self, $($xs: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
+                fill_with::<$dim, 0, false>(self, concat!("Fractal::", stringify!($fill)), [$($xs),+], out, [])
+            }
+
+            #[doc = concat!("Fills `out[i]` with the fractal and `grad[k][i]` with its derivative along \
+                axis `k`, at the `i`-th point of the inputs: the bits of [`Fractal::", stringify!($eval_d), "`].")]
+            ///
+            /// # Errors
+            ///
+            /// [`LengthMismatch`] unless all slices have one length; nothing is written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            pub fn $fill_d(
+                &self,
+                $($xs: &[f32],)+
+                out: &mut [f32],
+                grad: [&mut [f32]; $dim],
+            ) -> Result<(), LengthMismatch> {
+                fill_with::<$dim, $dim, true>(self, concat!("Fractal::", stringify!($fill_d)), [$($xs),+], out, grad)
             }
 
             #[doc = concat!("Fills `out` with the fractal at every sample of `grid`, as [`",
                 "fill_grid", stringify!($dim), "`](crate::fill_grid", stringify!($dim), ") does for noise. ",
                 "Octave `o` samples the noise at the grid coordinate times `freq_o`.")]
-            #[inline]
+            ///
+            /// # Errors
+            ///
+            /// [`GridMismatch`] unless `out.len()` is the number of samples; nothing is
+            /// written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
             pub fn $grid(&self, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
                 fill_grid_with::<$dim>(self, concat!("Fractal::", stringify!($grid)), grid, out)
+            }
+
+            #[doc = concat!("Fills `out` with the fractal and `grad[k]` with its derivative along axis \
+                `k` at every sample of `grid`: the bits of [`Fractal::", stringify!($eval_d),
+                "`] at each sample's coordinate; tiles reproduce the whole grid.")]
+            ///
+            /// # Errors
+            ///
+            /// [`GridMismatch`] unless every output holds one value per sample; nothing is
+            /// written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            pub fn $grid_d(
+                &self,
+                grid: &Grid<$dim>,
+                out: &mut [f32],
+                grad: [&mut [f32]; $dim],
+            ) -> Result<(), GridMismatch> {
+                fill_grid_with_d::<$dim>(self, concat!("Fractal::", stringify!($grid_d)), grid, out, grad)
             }
         )*}
     };
 }
 
 fractal_methods! {
-    1: [x] eval1 eval1_x4 eval1_x8 fill1 fill_grid1;
-    2: [x, y] eval2 eval2_x4 eval2_x8 fill2 fill_grid2;
-    3: [x, y, z] eval3 eval3_x4 eval3_x8 fill3 fill_grid3;
-    4: [x, y, z, w] eval4 eval4_x4 eval4_x8 fill4 fill_grid4;
+    1: [x xs] eval1 eval1_x4 eval1_x8 eval1_d fill1 fill1_d fill_grid1 fill_grid1_d;
+    2: [x xs, y ys] eval2 eval2_x4 eval2_x8 eval2_d fill2 fill2_d fill_grid2 fill_grid2_d;
+    3: [x xs, y ys, z zs] eval3 eval3_x4 eval3_x8 eval3_d fill3 fill3_d fill_grid3 fill_grid3_d;
+    4: [x xs, y ys, z zs, w ws] eval4 eval4_x4 eval4_x8 eval4_d fill4 fill4_d fill_grid4 fill_grid4_d;
 }

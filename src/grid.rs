@@ -3,8 +3,11 @@
 //! per cell) and every value still equal to the scalar reference bit for bit.
 
 use core::fmt;
+use core::marker::PhantomData;
 
-use crate::fill::{Dim, HashSource, Widest};
+use crate::fill::{
+    BatchLanes, Dim, HashSource, NoiseFields, NoiseFieldsFor, Widest, lens, noise_points,
+};
 use crate::hash::{CELLS, PERIOD, hash2, perm};
 use crate::kernel::{self, Axis, MAX_CORNERS, axis, per_corner};
 use crate::lane::{Lane, MAX_LANES};
@@ -117,16 +120,31 @@ impl<const N: usize> Grid<N> {
     }
 
     pub(crate) fn check(&self, function: &'static str, out: usize) -> Result<(), GridMismatch> {
-        if self.len() == Some(out) {
+        self.check_all(function, out, [])
+    }
+
+    /// Checks that the output and every gradient output hold one value per sample.
+    pub(crate) fn check_all<const G: usize>(
+        &self,
+        function: &'static str,
+        out: usize,
+        grads: [usize; G],
+    ) -> Result<(), GridMismatch> {
+        let len = self.len();
+        if len == Some(out) && grads.iter().all(|&g| Some(g) == len) {
             Ok(())
         } else {
             let mut size = [1; 4];
             size[..N].copy_from_slice(&self.size);
+            let mut glens = [0; 4];
+            glens[..G].copy_from_slice(&grads);
             Err(GridMismatch {
                 function,
                 size,
                 dims: N,
                 out,
+                grads: glens,
+                grad_count: G,
             })
         }
     }
@@ -144,8 +162,12 @@ pub struct GridMismatch {
     pub size: [usize; 4],
     /// The dimension of the grid.
     pub dims: usize,
-    /// The length of the output slice.
+    /// The length of the output slice (the values).
     pub out: usize,
+    /// The lengths of the gradient output slices of a fill with derivatives.
+    pub grads: [usize; 4],
+    /// How many of `grads` are used (0 for a fill of values only).
+    pub grad_count: usize,
 }
 
 impl fmt::Display for GridMismatch {
@@ -167,7 +189,12 @@ impl fmt::Display for GridMismatch {
                 " has more samples than usize holds (output {})",
                 self.out
             ),
+        }?;
+        const GRADS: [&str; 4] = ["d/dx", "d/dy", "d/dz", "d/dw"];
+        for (name, len) in GRADS.iter().zip(&self.grads).take(self.grad_count) {
+            write!(f, ", {name} {len}")?;
         }
+        Ok(())
     }
 }
 
@@ -478,6 +505,120 @@ pub(crate) fn noise_grid<L: Lane, const N: usize>(
     }
 }
 
+/// Fills a grid with noise and its gradient (row by row, in column chunks, through the
+/// batch kernel: bits of the scalar `noiseN_d` at each sample's coordinate).
+#[inline(always)]
+pub(crate) fn fill_grid_noise_d<const N: usize>(
+    function: &'static str,
+    hash: HashSource,
+    off: [u32; 4],
+    grid: &Grid<N>,
+    out: &mut [f32],
+    mut grads: [&mut [f32]; N],
+) -> Result<(), GridMismatch>
+where
+    Dim<N>: BatchLanes,
+    NoiseFields<true>: NoiseFieldsFor<N, N>,
+{
+    grid.check_all(function, out.len(), lens(&grads))?;
+    #[cfg(all(
+        feature = "runtime-dispatch",
+        target_arch = "x86_64",
+        not(target_feature = "avx2")
+    ))]
+    if crate::avx2::try_noise_grid_d::<N>(hash, off, grid, out, &mut grads) {
+        return Ok(());
+    }
+    noise_grid_d::<<Dim<N> as BatchLanes>::L, N>(hash, off, grid, out, &mut grads);
+    Ok(())
+}
+
+/// The grid fill with derivatives on lanes `L`. Lengths must have been checked.
+#[inline(always)]
+pub(crate) fn noise_grid_d<L: Lane, const N: usize>(
+    hash: HashSource,
+    off: [u32; 4],
+    grid: &Grid<N>,
+    out: &mut [f32],
+    grads: &mut [&mut [f32]; N],
+) where
+    NoiseFields<true>: NoiseFieldsFor<N, N>,
+{
+    grid_chunks(
+        grid,
+        out,
+        grads,
+        &NoiseChunk::<L> {
+            hash,
+            off,
+            lanes: PhantomData,
+        },
+    );
+}
+
+/// A batch fill run on one chunk of a grid row (a trait, not a closure, for the reason
+/// [`PointField`](crate::fill::PointField) is one).
+pub(crate) trait ChunkFill<const N: usize, const G: usize> {
+    fn fill(&self, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G]);
+}
+
+/// The noise with its gradient on lanes `L`.
+struct NoiseChunk<L> {
+    hash: HashSource,
+    off: [u32; 4],
+    lanes: PhantomData<L>,
+}
+
+impl<L: Lane, const N: usize> ChunkFill<N, N> for NoiseChunk<L>
+where
+    NoiseFields<true>: NoiseFieldsFor<N, N>,
+{
+    #[inline(always)]
+    fn fill(&self, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; N]) {
+        noise_points::<L, N, N, true>(self.hash, self.off, inputs, out, grads);
+    }
+}
+
+/// A grid filled through a batch fill: row by row, in chunks of up to `MAX_COLS` columns,
+/// with the sample coordinates of `Grid::coord` (so the bits of the point functions at each
+/// sample). Lengths must have been checked.
+#[inline(always)]
+pub(crate) fn grid_chunks<const N: usize, const G: usize>(
+    grid: &Grid<N>,
+    out: &mut [f32],
+    grads: &mut [&mut [f32]; G],
+    job: &impl ChunkFill<N, G>,
+) {
+    let w = grid.size[0];
+    let rows: usize = grid.size[1..].iter().product();
+    if w == 0 || rows == 0 {
+        return;
+    }
+    let mut coords = [[0f32; MAX_COLS]; N];
+    for row in 0..rows {
+        let mut r = row;
+        for (k, c) in coords.iter_mut().enumerate().skip(1) {
+            *c = [grid.coord(k, r % grid.size[k]); MAX_COLS];
+            r /= grid.size[k];
+        }
+        let mut c0 = 0;
+        while c0 < w {
+            let cols = MAX_COLS.min(w - c0);
+            for (t, x) in coords[0].iter_mut().enumerate().take(cols) {
+                *x = grid.coord(0, c0 + t);
+            }
+            let base = row * w + c0;
+            let mut inputs: [&[f32]; N] = [&[]; N];
+            for (i, c) in inputs.iter_mut().zip(&coords) {
+                *i = &c[..cols];
+            }
+            let mut g = grads.each_mut().map(|g| &mut g[base..base + cols]);
+            job.fill(inputs, &mut out[base..base + cols], &mut g);
+            c0 += cols;
+        }
+    }
+}
+
 macro_rules! grid_fns {
     ($($dim:literal: $fill:ident, $with:ident;)*) => {$(
         #[doc = concat!("Fills `out` with ", $dim, "D noise at every sample of `grid` (layout and \
@@ -486,13 +627,13 @@ macro_rules! grid_fns {
         /// Every value equals the scalar reference at the sample's coordinate, bit for bit.
         /// `out.len()` must be the number of samples, else nothing is written and
         /// [`GridMismatch`] says what was expected.
-        #[inline]
+        // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
         pub fn $fill(grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
             fill_grid_noise(stringify!($fill), HashSource::default(), [0; 4], grid, out)
         }
 
         #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
-        #[inline]
+        // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
         pub fn $with(hash: HashSource, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
             fill_grid_noise(stringify!($with), hash, [0; 4], grid, out)
         }

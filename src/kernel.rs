@@ -226,11 +226,15 @@ pub(crate) fn seed_offsets(off: &[u32; 4]) -> Option<&[u32; 4]> {
     (*off != [0; 4]).then_some(off)
 }
 
-/// Modified noise of dimension `N` at the point `p`, lane by lane, with the lattice
-/// offsets `off` of a seed, or none (`None`: the unseeded noise, with no index shift at
-/// all, so that the unseeded paths compile to what they were without seeds).
+/// The per-axis terms of the point `p` and the corner hashes of its cell (laid out as `S`
+/// lays them out), with the lattice offsets `off` of a seed, or none (`None`: the unseeded
+/// noise, with no index shift at all, so that the unseeded paths compile to what they were
+/// without seeds).
 #[inline(always)]
-pub(crate) fn noise<L: Lane, S: Strategy, const N: usize>(p: [L; N], off: Option<&[u32; 4]>) -> L {
+fn cell<L: Lane, S: Strategy, const N: usize>(
+    p: [L; N],
+    off: Option<&[u32; 4]>,
+) -> ([Axis<L>; N], [L::Bits; MAX_CORNERS]) {
     // Plain loops, not `array::map`: `map` is not always inlined, and then the arrays
     // go through memory (measured: a quarter of the scalar instructions).
     let mut ax = [Axis::zero(); N];
@@ -244,8 +248,53 @@ pub(crate) fn noise<L: Lane, S: Strategy, const N: usize>(p: [L; N], off: Option
             idx[k] = shift(idx[k], off[k]);
         }
     }
-    let h = S::corners::<L, N>(&idx);
+    (ax, S::corners::<L, N>(&idx))
+}
+
+/// Modified noise of dimension `N` at the point `p`, lane by lane, with the lattice
+/// offsets `off` of a seed (`None` for the unseeded noise).
+#[inline(always)]
+pub(crate) fn noise<L: Lane, S: Strategy, const N: usize>(p: [L; N], off: Option<&[u32; 4]>) -> L {
+    let (ax, h) = cell::<L, S, N>(p, off);
     blend::<L, S, N>(&ax, &h)
+}
+
+/// Modified noise of dimension `N` at `p` and its analytic gradient (docs/SPEC.md section
+/// 5): the same kernel, carrying each corner's gradient components through the same
+/// interpolations. The value has the bits of [`noise`].
+#[inline(always)]
+pub(crate) fn noise_d<L: Lane, S: Strategy, const N: usize>(
+    p: [L; N],
+    off: Option<&[u32; 4]>,
+) -> (L, [L; N]) {
+    let (ax, h) = cell::<L, S, N>(p, off);
+    let v = per_corner!(corner::<L, S, N>(&ax, &h));
+    let zero = L::splat(0.0);
+    let mut g = [[zero; MAX_CORNERS]; N];
+    for (k, gk) in g.iter_mut().enumerate() {
+        *gk = per_corner!(corner_slope::<L, S, N>(&h, k));
+    }
+    let (mut s, mut ds) = ([zero; N], [zero; N]);
+    for k in 0..N {
+        s[k] = ax[k].s;
+        // The fade's derivative 30 f^2 (f - 1)^2.
+        let ff1 = ax[k].f * ax[k].f1;
+        ds[k] = (ff1 * ff1) * L::splat(30.0);
+    }
+    interpolate_carry::<L, N, true>(&s, &ds, v, g)
+}
+
+/// Corner `C`'s gradient component on axis `k`: `+1` or `-1` by its hash bit (the derivative
+/// of its signed distance); zero for the corners a dimension does not have.
+#[inline(always)]
+fn corner_slope<L: Lane, S: Strategy, const N: usize, const C: usize>(
+    h: &[L::Bits; MAX_CORNERS],
+    k: usize,
+) -> L {
+    if C >= 1 << N {
+        return L::splat(0.0);
+    }
+    L::splat(1.0).flip(L::bit_to_sign(h[C], S::BASE[C] + k as u32))
 }
 
 /// The noise value from the per-axis terms and the corner hashes (laid out as `S` lays
@@ -267,16 +316,44 @@ pub(crate) fn blend<L: Lane, S: Strategy, const N: usize>(
 /// axis `k`) and the fades `s`: along x first (pairs of corners differing in bit 0), then
 /// y, z, w.
 #[inline(always)]
-pub(crate) fn interpolate<L: Lane, const N: usize>(s: &[L; N], mut v: [L; MAX_CORNERS]) -> L {
+pub(crate) fn interpolate<L: Lane, const N: usize>(s: &[L; N], v: [L; MAX_CORNERS]) -> L {
+    let zero = L::splat(0.0);
+    interpolate_carry::<L, N, false>(s, &[zero; N], v, [[zero; MAX_CORNERS]; N]).0
+}
+
+/// The one interpolation: the values `v`, and with `D` the gradient components `g[k]` of
+/// every corner, carried along (docs/SPEC.md section 5: `diff = vB - vA`, `v = vA +
+/// t*diff`, `G_k = GA_k + t*(GB_k - GA_k)` for every `k`, then `G_a += ds_a * diff` on the
+/// axis `a` interpolated). Without `D` the gradient terms are not computed at all.
+#[inline(always)]
+fn interpolate_carry<L: Lane, const N: usize, const D: bool>(
+    s: &[L; N],
+    ds: &[L; N],
+    mut v: [L; MAX_CORNERS],
+    mut g: [[L; MAX_CORNERS]; N],
+) -> (L, [L; N]) {
     // (Constant trip counts with a guard, so that everything unrolls to straight code.)
-    for (k, &t) in s.iter().enumerate() {
+    for (a, &t) in s.iter().enumerate() {
         for j in 0..MAX_CORNERS / 2 {
-            if j < 1 << (N - 1 - k) {
-                v[j] = lerp(t, v[2 * j], v[2 * j + 1]);
+            if j < 1 << (N - 1 - a) {
+                let diff = v[2 * j + 1] - v[2 * j];
+                v[j] = v[2 * j] + t * diff;
+                if D {
+                    for gk in g.iter_mut() {
+                        gk[j] = lerp(t, gk[2 * j], gk[2 * j + 1]);
+                    }
+                    g[a][j] = g[a][j] + ds[a] * diff;
+                }
             }
         }
     }
-    v[0]
+    let mut grad = [L::splat(0.0); N];
+    if D {
+        for (d, gk) in grad.iter_mut().zip(&g) {
+            *d = gk[0];
+        }
+    }
+    (v[0], grad)
 }
 
 #[cfg(test)]

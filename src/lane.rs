@@ -7,7 +7,7 @@
 //! `trunc_int` of small non-negative integers, and integer bit operations. No fused multiply-add,
 //! no `min`/`max` (their sign of zero differs), no `round_int`.
 
-use core::ops::{Add, Mul, Sub};
+use core::ops::{Add, Div, Mul, Sub};
 use wide::bytemuck::cast;
 use wide::{f32x4, f32x8, f32x16, u32x4, u32x8, u32x16};
 
@@ -20,7 +20,9 @@ pub(crate) const MAX_LANES: usize = 32;
 ///
 /// `pub` only so that the public, sealed [`Lanes`](crate::Lanes) can name it as its
 /// supertrait: this module is private, so no one outside the crate can name or implement it.
-pub trait Lane: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> {
+pub trait Lane:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self>
+{
     /// The unsigned integer lanes of the same width (bit patterns, table entries).
     type Bits: Copy;
 
@@ -264,6 +266,14 @@ impl<L: Lane> Mul for Pair<L> {
     #[inline(always)]
     fn mul(self, o: Self) -> Self {
         Pair(self.0 * o.0, self.1 * o.1)
+    }
+}
+
+impl<L: Lane> Div for Pair<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        Pair(self.0 / o.0, self.1 / o.1)
     }
 }
 

@@ -110,7 +110,16 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
-//! Analytic derivatives are specified (`docs/SPEC.md` section 5) but not implemented yet.
+//! Derivatives: [`noise3_d`] (and `noiseN_d` on [`ModifiedNoise`] and [`Fractal`], with
+//! `fillN_d` / `fill_gridN_d`) return the value and its analytic gradient, with one
+//! defined bit pattern per component:
+//!
+//! ```
+//! let (v, [dx, dy, dz]) = mnoise::noise3_d(0.3, 0.7, 1.1);
+//! assert_eq!(v, mnoise::noise3(0.3, 0.7, 1.1));
+//! let (h, g) = mnoise::Fractal::fbm(5).eval2_d(0.3f32, 0.7);
+//! # let _ = (dx, dy, dz, h, g);
+//! ```
 //!
 //! # Crate features
 //!
@@ -254,3 +263,27 @@ pub use compute::{
     noise1, noise1_x4, noise1_x8, noise2, noise2_x4, noise2_x8, noise3, noise3_x4, noise3_x8,
     noise4, noise4_x4, noise4_x8,
 };
+
+/// Generates the scalar derivative functions `noise1_d` .. `noise4_d`.
+macro_rules! derivative_fns {
+    ($($name:ident $value:ident $dim:literal [$($arg:ident),+];)*) => {$(
+        #[doc = concat!($dim, "D modified noise and its analytic gradient: `(value, [d/d", stringify!($($arg),+), "])`.")]
+        ///
+        #[doc = concat!("The value has the bits of [`", stringify!($value), "`]; the gradient is the \
+            exact derivative of the noise, evaluated in binary32 in the order of the contract \
+            (docs/SPEC.md section 5). NaN everywhere if any coordinate is NaN or infinite. For \
+            seeds, the hash source and lanes, see [`ModifiedNoise`]'s `noiseN_d`.")]
+        #[inline]
+        #[must_use]
+        pub fn $name($($arg: f32),+) -> (f32, [f32; $dim]) {
+            kernel::noise_d::<f32, kernel::Compute, $dim>([$($arg),+], None)
+        }
+    )*};
+}
+
+derivative_fns! {
+    noise1_d noise1 1 [x];
+    noise2_d noise2 2 [x, y];
+    noise3_d noise3 3 [x, y, z];
+    noise4_d noise4 4 [x, y, z, w];
+}

@@ -2,7 +2,7 @@
 //! hash source), with one method per dimension for points, lanes, fills and grids.
 
 use crate::fill::{HashSource, LengthMismatch, fill_noise};
-use crate::grid::{Grid, GridMismatch, fill_grid_noise};
+use crate::grid::{Grid, GridMismatch, fill_grid_noise, fill_grid_noise_d};
 use crate::hash::offsets;
 use crate::kernel::{self, Compute, Table};
 use crate::lane::Lane;
@@ -139,6 +139,16 @@ impl ModifiedNoise {
         }
     }
 
+    /// The noise of dimension `N` and its gradient at `p` on lanes `L`.
+    #[inline(always)]
+    fn eval_d<L: Lane, const N: usize>(&self, p: [L; N]) -> (L, [L; N]) {
+        let off = kernel::seed_offsets(&self.off);
+        match self.hash.unwrap_or(HashSource::Compute) {
+            HashSource::Compute => kernel::noise_d::<L, Compute, N>(p, off),
+            HashSource::Table => kernel::noise_d::<L, Table, N>(p, off),
+        }
+    }
+
     /// The hash source of the fills.
     #[inline]
     fn fill_hash(&self) -> HashSource {
@@ -147,7 +157,8 @@ impl ModifiedNoise {
 }
 
 macro_rules! methods {
-    ($($dim:literal: $noise:ident $fill:ident $grid:ident $bound:literal [$($x:ident $xs:ident),+];)*) => {
+    ($($dim:literal: $noise:ident $noise_d:ident $fill:ident $fill_d:ident $grid:ident $grid_d:ident
+        $bound:literal [$($x:ident $xs:ident),+];)*) => {
         impl ModifiedNoise {$(
             #[doc = concat!($dim, "D noise at one point (`f32`) or at 4 or 8 points (`f32x4`, `f32x8`).")]
             ///
@@ -160,16 +171,45 @@ macro_rules! methods {
                 self.eval::<L, $dim>([$($x),+])
             }
 
+            #[doc = concat!($dim, "D noise and its analytic gradient `(value, [d/dx, ..])` at one \
+                point or on 4 or 8 lanes. The value has the bits of [`ModifiedNoise::", stringify!($noise),
+                "`]; the gradient is the exact derivative evaluated in binary32 in the contract's order \
+                (docs/SPEC.md section 5). NaN in every component if any coordinate is NaN or \
+                infinite. With seed 0, the bits of [`", stringify!($noise), "_d`](crate::", stringify!($noise), "_d).")]
+            #[inline]
+            #[must_use]
+            pub fn $noise_d<L: Lanes>(&self, $($x: L),+) -> (L, [L; $dim]) {
+                self.eval_d::<L, $dim>([$($x),+])
+            }
+
             #[doc = concat!("Fills `out[i]` with ", $dim, "D noise at the `i`-th point of the input \
                 slices, as [`fill", $dim, "`](crate::fill", $dim, ") does, with this seed and hash source.")]
             ///
             /// # Errors
             ///
             /// [`LengthMismatch`] if the slices differ in length; nothing is written then.
-            #[inline]
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
             pub fn $fill(&self, $($xs: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-                fill_noise(concat!("ModifiedNoise::", stringify!($fill)), self.fill_hash(),
-                    self.off, [$($xs),+], out)
+                fill_noise::<_, 0, false>(concat!("ModifiedNoise::", stringify!($fill)),
+                    self.fill_hash(), self.off, [$($xs),+], out, [])
+            }
+
+            #[doc = concat!("Fills `out[i]` with ", $dim, "D noise and `grad[k][i]` with its \
+                derivative along axis `k` (d/dx first), at the `i`-th point of the input slices: \
+                the bits of [`ModifiedNoise::", stringify!($noise_d), "`] at each point, tails included.")]
+            ///
+            /// # Errors
+            ///
+            /// [`LengthMismatch`] unless all slices have one length; nothing is written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            pub fn $fill_d(
+                &self,
+                $($xs: &[f32],)+
+                out: &mut [f32],
+                grad: [&mut [f32]; $dim],
+            ) -> Result<(), LengthMismatch> {
+                fill_noise::<_, $dim, true>(concat!("ModifiedNoise::", stringify!($fill_d)),
+                    self.fill_hash(), self.off, [$($xs),+], out, grad)
             }
 
             #[doc = concat!("Fills `out` with ", $dim, "D noise at every sample of `grid`, as \
@@ -179,20 +219,42 @@ macro_rules! methods {
             ///
             /// [`GridMismatch`] unless `out.len()` is the number of samples; nothing is
             /// written then.
-            #[inline]
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
             pub fn $grid(&self, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
                 fill_grid_noise(concat!("ModifiedNoise::", stringify!($grid)), self.fill_hash(),
                     self.off, grid, out)
+            }
+
+            #[doc = concat!("Fills `out` with ", $dim, "D noise and `grad[k]` with its derivative \
+                along axis `k` at every sample of `grid` (layout and coordinates as [`Grid`] documents): \
+                the bits of [`ModifiedNoise::", stringify!($noise_d), "`] at each sample's coordinate.")]
+            ///
+            /// Tiles reproduce the whole grid. (Evaluated row by row with the batch kernel; the
+            /// cell coherence of the value-only grid fill is not exploited here.)
+            ///
+            /// # Errors
+            ///
+            /// [`GridMismatch`] unless every output holds one value per sample; nothing is
+            /// written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            pub fn $grid_d(
+                &self,
+                grid: &Grid<$dim>,
+                out: &mut [f32],
+                grad: [&mut [f32]; $dim],
+            ) -> Result<(), GridMismatch> {
+                fill_grid_noise_d(concat!("ModifiedNoise::", stringify!($grid_d)), self.fill_hash(),
+                    self.off, grid, out, grad)
             }
         )*}
     };
 }
 
 methods! {
-    1: noise1 fill1 fill_grid1 "0.5" [x xs];
-    2: noise2 fill2 fill_grid2 "1" [x xs, y ys];
-    3: noise3 fill3 fill_grid3 "1.5" [x xs, y ys, z zs];
-    4: noise4 fill4 fill_grid4 "2" [x xs, y ys, z zs, w ws];
+    1: noise1 noise1_d fill1 fill1_d fill_grid1 fill_grid1_d "0.5" [x xs];
+    2: noise2 noise2_d fill2 fill2_d fill_grid2 fill_grid2_d "1" [x xs, y ys];
+    3: noise3 noise3_d fill3 fill3_d fill_grid3 fill_grid3_d "1.5" [x xs, y ys, z zs];
+    4: noise4 noise4_d fill4 fill4_d fill_grid4 fill_grid4_d "2" [x xs, y ys, z zs, w ws];
 }
 
 /// The `noise` crate's traits (feature `noise`): `ModifiedNoise` as a source in noise-rs's

@@ -2,7 +2,9 @@
 //! runs them optimised: `cargo test --release --test exhaustive -- --ignored`.
 //!
 //! - `noise1` on all 2^32 f32 bit patterns: the scalar reference against the table scalar
-//!   path and the 4- and 8-lane kernels of both strategies, bit for bit (NaN == NaN).
+//!   path and the 4- and 8-lane kernels of both strategies, bit for bit (NaN == NaN); and
+//!   `noise1_d` (value and derivative) against the 8-lane table kernel, its value against
+//!   `noise1`.
 //! - 2D, 3D and 4D: every lattice cell of one period (and a shifted copy) at a fixed
 //!   sub-cell point, all paths against the scalar reference, and 2D/3D against the
 //!   independent reference of `tests/common`.
@@ -10,7 +12,7 @@
 mod common;
 use common::{reference, same_bits};
 use mnoise::wide::{f32x4, f32x8};
-use mnoise::{compute, table};
+use mnoise::{HashSource, ModifiedNoise, compute, table};
 
 fn check8(bits: [u32; 8]) {
     let x: [f32; 8] = bits.map(f32::from_bits);
@@ -31,6 +33,24 @@ fn check8(bits: [u32; 8]) {
     .concat();
     let c8 = compute::noise1_x8(x8).to_array();
     let t8 = table::noise1_x8(x8).to_array();
+    // The derivative: the scalar `noise1_d` against the table kernel on 8 lanes, and its
+    // value against `noise1`.
+    let (dv8, dg8) = ModifiedNoise::default()
+        .with_hash(HashSource::Table)
+        .noise1_d(x8);
+    let (dv8, dg8) = (dv8.to_array(), dg8[0].to_array());
+    for i in 0..8 {
+        let (v, [g]) = mnoise::noise1_d(x[i]);
+        assert!(
+            same_bits(v, r[i]) && same_bits(dv8[i], v) && same_bits(dg8[i], g),
+            "noise1_d({:e} = {:08x}) = ({v:e}, {g:e}), x8 table ({:e}, {:e}), noise1 {:e}",
+            x[i],
+            bits[i],
+            dv8[i],
+            dg8[i],
+            r[i]
+        );
+    }
     for i in 0..8 {
         for (name, v) in [
             ("table", t[i]),

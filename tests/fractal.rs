@@ -1,6 +1,7 @@
 #![allow(clippy::needless_range_loop)]
-//! fBm, turbulence and ridged noise: bit-identical on scalar, lanes, batch and grid, and
-//! within their stated ranges.
+//! fBm, turbulence, ridged and damped fBm: bit-identical on scalar, lanes, batch and grid,
+//! and within their stated ranges (`tests/fractal_reference.rs` checks them against an
+//! independent reference).
 
 mod common;
 use common::*;
@@ -40,6 +41,7 @@ fn fractals() -> Vec<Fractal> {
         FractalKind::Fbm,
         FractalKind::Turbulence,
         FractalKind::Ridged,
+        FractalKind::DampedFbm,
     ] {
         for (octaves, lac, gain) in [
             (1, 2.0, 0.5),
@@ -181,7 +183,7 @@ fn grid_paths_give_the_same_bits() {
 fn ranges_hold() {
     let mut rng = Rng(0x2A26E);
     for f in fractals() {
-        let (lo, hi) = if f.kind == FractalKind::Fbm {
+        let (lo, hi) = if matches!(f.kind, FractalKind::Fbm | FractalKind::DampedFbm) {
             (-1.0, 1.0)
         } else {
             (0.0, 1.0)

@@ -391,6 +391,14 @@ pub mod reference {
     /// Seeded noise of dimension `p.len()`: every lattice index shifted by the seed's
     /// offset `(mix32(seed) / 61^k) mod 61` on axis `k` before hashing.
     pub fn noise_seeded(seed: u32, pt: &[f32]) -> f32 {
+        noise_d_seeded(seed, pt).0
+    }
+
+    /// Seeded noise and its gradient (SPEC section 5): every corner carries its value and
+    /// its gradient components (+-1); each interpolation along axis `a` with weight `t`
+    /// computes `diff = vB - vA`, `v = vA + t*diff`, `G_k = GA_k + t*(GB_k - GA_k)`, then
+    /// `G_a += ds_a*diff`, with `ds = ((f*f1)*(f*f1))*30`.
+    pub fn noise_d_seeded(seed: u32, pt: &[f32]) -> (f32, Vec<f32>) {
         let n = pt.len();
         let m = i64::from(mix32(seed));
         let f: Vec<f32> = pt.iter().map(|&c| c - c.floor()).collect();
@@ -400,7 +408,7 @@ pub mod reference {
             .map(|(k, &c)| (index(c) + (m / 61i64.pow(k as u32)) % 61) % 61)
             .collect();
         // Corner values in the order x fastest.
-        let mut vals: Vec<f32> = (0..1usize << n)
+        let mut vals: Vec<(f32, Vec<f32>)> = (0..1usize << n)
             .map(|corner| {
                 let off = |k: usize| ((corner >> k) & 1) as i64;
                 // H = P(x + P(y + P(z + P(w)))), innermost = last axis.
@@ -409,18 +417,35 @@ pub mod reference {
                     h = p(idx[k] + off(k) + h);
                 }
                 let mut sum = 0.0f32;
+                let mut grad = Vec::new();
                 for k in 0..n {
                     let d = if off(k) == 0 { f[k] } else { f[k] - 1.0 };
-                    let d = if (h >> k) & 1 == 0 { d } else { -d };
+                    let (d, g) = if (h >> k) & 1 == 0 {
+                        (d, 1.0)
+                    } else {
+                        (-d, -1.0)
+                    };
                     sum = if k == 0 { d } else { sum + d };
+                    grad.push(g);
                 }
-                sum
+                (sum, grad)
             })
             .collect();
-        for k in 0..n {
-            let s = fade(f[k]);
-            vals = vals.chunks(2).map(|c| lerp(s, c[0], c[1])).collect();
+        for a in 0..n {
+            let s = fade(f[a]);
+            let f1 = f[a] - 1.0;
+            let ds = ((f[a] * f1) * (f[a] * f1)) * 30.0;
+            vals = vals
+                .chunks(2)
+                .map(|c| {
+                    let ((va, ga), (vb, gb)) = (&c[0], &c[1]);
+                    let diff = vb - va;
+                    let mut g: Vec<f32> = ga.iter().zip(gb).map(|(&x, &y)| lerp(s, x, y)).collect();
+                    g[a] += ds * diff;
+                    (va + s * diff, g)
+                })
+                .collect();
         }
-        vals[0]
+        vals.swap_remove(0)
     }
 }

@@ -134,6 +134,28 @@ pub fn seeded<L: Lanes>(n: &ModifiedNoise, dim: usize, p: &[L]) -> L {
     }
 }
 
+/// `ModifiedNoise`'s value and gradient of dimension `dim` at `p` on any lanes.
+pub fn seeded_d<L: Lanes>(n: &ModifiedNoise, dim: usize, p: &[L]) -> (L, Vec<L>) {
+    match dim {
+        1 => {
+            let (v, g) = n.noise1_d(p[0]);
+            (v, g.to_vec())
+        }
+        2 => {
+            let (v, g) = n.noise2_d(p[0], p[1]);
+            (v, g.to_vec())
+        }
+        3 => {
+            let (v, g) = n.noise3_d(p[0], p[1], p[2]);
+            (v, g.to_vec())
+        }
+        _ => {
+            let (v, g) = n.noise4_d(p[0], p[1], p[2], p[3]);
+            (v, g.to_vec())
+        }
+    }
+}
+
 /// Seed `seed` on eight points: every hash source on 1, 4 and 8 lanes gives the bits of the
 /// seeded scalar noise (itself checked against the seeded conformance vectors), and a
 /// seed is a whole-cell translation (the value at `p` equals the unseeded value at
@@ -160,6 +182,27 @@ pub fn check_seeded(dim: usize, seed: u32, p: &[[f32; 4]; 8]) {
                     &p[i][..dim],
                     r[i]
                 );
+            }
+            // The derivative paths: the value is the noise's, the gradient the same on
+            // every width (and NaN everywhere for non-finite input).
+            let (d1, g1) = seeded_d(&m, dim, &p[i][..dim]);
+            let (d4, g4) = seeded_d(&m, dim, &x4);
+            let (d8, g8) = seeded_d(&m, dim, &x8);
+            assert!(
+                same(d1, r[i]) && same(d4.to_array()[0], r[i]) && same(d8.to_array()[i], r[i]),
+                "seed {seed:#x} {h:?} noise{dim}_d({:?}): value",
+                &p[i][..dim]
+            );
+            for k in 0..dim {
+                let (a, b, c) = (g1[k], g4[k].to_array()[0], g8[k].to_array()[i]);
+                assert!(
+                    same(a, b) && same(a, c),
+                    "seed {seed:#x} {h:?} noise{dim}_d({:?}) d/d{k}: {a:e} {b:e} {c:e}",
+                    &p[i][..dim]
+                );
+                if !p[i][..dim].iter().all(|v| v.is_finite()) {
+                    assert!(a.is_nan(), "non-finite input, d/d{k} = {a}");
+                }
             }
         }
     }
@@ -235,6 +278,40 @@ pub fn fuzz_fills(data: &[u8]) {
             same(out[i], seeded(&n, dim, &p)),
             "fill{dim} seed {seed:#x} [{i}] at {p:?}"
         );
+    }
+    // The fill with derivatives, against the scalar `noiseN_d`.
+    let mut val = vec![0.0; len];
+    let mut g = vec![vec![0.0; len]; 4];
+    let [g0, g1, g2, g3] = &mut g[..] else {
+        unreachable!()
+    };
+    match dim {
+        1 => n.fill1_d(&cols[0], &mut val, [g0]),
+        2 => n.fill2_d(&cols[0], &cols[1], &mut val, [g0, g1]),
+        3 => n.fill3_d(&cols[0], &cols[1], &cols[2], &mut val, [g0, g1, g2]),
+        _ => n.fill4_d(
+            &cols[0],
+            &cols[1],
+            &cols[2],
+            &cols[3],
+            &mut val,
+            [g0, g1, g2, g3],
+        ),
+    }
+    .expect("equal lengths");
+    for i in 0..len {
+        let p: Vec<f32> = cols.iter().map(|c| c[i]).collect();
+        let (v, d) = seeded_d(&n, dim, &p);
+        assert!(
+            same(val[i], v),
+            "fill{dim}_d seed {seed:#x} [{i}] value at {p:?}"
+        );
+        for k in 0..dim {
+            assert!(
+                same(g[k][i], d[k]),
+                "fill{dim}_d seed {seed:#x} [{i}] d/d{k} at {p:?}"
+            );
+        }
     }
     // Grid: small sizes, arbitrary origin and step, split into tiles at random offsets.
     let mut size = [1usize; 4];
