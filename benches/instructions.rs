@@ -76,7 +76,7 @@ macro_rules! lanes {
 
 /// The measured work of one case: fills `out`, returns the number of samples.
 #[inline(never)]
-fn measured(case: &str, p: &Points, out: &mut [f32]) -> usize {
+fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> usize {
     let dim = case.as_bytes()[0].wrapping_sub(b'0') as usize;
     let [x, y, z, w] = &p.c;
     if case == "fill2 compute" {
@@ -85,11 +85,10 @@ fn measured(case: &str, p: &Points, out: &mut [f32]) -> usize {
     }
     if case.contains("deriv") {
         // Value and gradient (`fillN_d`, `fill_gridN_d`): the cost of the analytic gradient.
+        // (The gradient outputs are allocated by the caller: an allocation here was
+        // counted, 2.1M instructions of `memcpy` for `vec![vec![..]; 3]`.)
         let n = ModifiedNoise::default().with_hash(HashSource::Compute);
-        let mut g = vec![vec![0.0f32; 1 << 18]; 3];
-        let [a, b, c] = &mut g[..] else {
-            unreachable!()
-        };
+        let [a, b, c] = g;
         let g2 = Grid::new([512, 512])
             .with_step([1.0 / 16.0; 2])
             .with_origin([0.25, -3.5]);
@@ -238,7 +237,8 @@ fn main() {
         let case = &args[i + 1];
         let p = Points::new(N + 8, 3);
         let mut out = vec![0.0f32; 1 << 18];
-        let n = measured(black_box(case), black_box(&p), &mut out);
+        let mut g = [0; 3].map(|_| vec![0.0f32; 1 << 18]);
+        let n = measured(black_box(case), black_box(&p), &mut out, &mut g);
         println!(
             "samples {n} checksum {}",
             common::checksum(black_box(&out[..n]))

@@ -1,7 +1,8 @@
 // Browser test of the demo: serves www/ on 127.0.0.1, opens it in headless Chromium
 // (Debian's /usr/bin/chromium, driven by playwright-core), checks that both wasm builds
 // (scalar and simd128) return the conformance bits of tests/data/ on the scalar, 8-lane and
-// batch paths, checks that frames render, and saves a screenshot.
+// batch paths, values (noiseN.txt) and values with gradients (dnoiseN.txt), checks that
+// frames render, and saves a screenshot.
 //
 // usage: node test.mjs [screenshot.png]      (after ./build.sh; exits 1 on any mismatch)
 import { chromium } from 'playwright-core';
@@ -41,6 +42,22 @@ for (const dim of [1, 2, 3, 4]) {
   }
 }
 
+// The derivative vectors: [input bits..., then the value's and the dim components' bits
+// (null for NaN)].
+const dcases = [];
+for (const dim of [1, 2, 3, 4]) {
+  const text = await readFile(join(here, '..', '..', 'tests', 'data', `dnoise${dim}.txt`), 'utf8');
+  for (const line of text.split('\n')) {
+    if (!line.trim() || line.startsWith('#')) continue;
+    const f = line.trim().split(/\s+/);
+    const input = f.slice(0, dim).map((h) => parseInt(h, 16) >>> 0);
+    const want = f.slice(dim, 2 * dim + 1).map((h) => (h === 'nan' ? null : parseInt(h, 16) >>> 0));
+    if (want.length !== dim + 1) throw new Error(`short line in dnoise${dim}.txt: ${line}`);
+    dcases.push({ dim, input, want });
+  }
+}
+if (cases.length === 0 || dcases.length === 0) throw new Error('no conformance vectors read');
+
 const browser = await chromium.launch({
   executablePath: '/usr/bin/chromium',
   args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
@@ -53,7 +70,7 @@ try {
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(url);
   await page.waitForSelector('body[data-ready="1"]', { timeout: 30000 });
-  const result = await page.evaluate((cases) => {
+  const result = await page.evaluate(([cases, dcases]) => {
     const isNan = (b) => (b & 0x7f800000) === 0x7f800000 && (b & 0x7fffff) !== 0;
     const out = { checked: 0, mismatches: [], lanes: {} };
     for (const [name, m] of Object.entries(window.mnoise)) {
@@ -69,10 +86,24 @@ try {
         }
       }
     }
+    out.dchecked = 0;
+    for (const [name, m] of Object.entries(window.mnoise)) {
+      for (const { dim, input, want } of dcases) {
+        const a = [...input, 0, 0, 0, 0].slice(0, 4);
+        for (let k = 0; k <= dim; k++) {
+          const got = m.dnoise_bits(dim, k, ...a) >>> 0;
+          const w = want[k];
+          const ok = w === null ? isNan(got) && got !== 0x7f800bad : got === w;
+          if (!ok) out.mismatches.push(`${name} noise${dim}_d(${input.map((b) => b.toString(16))}) component ${k} = ${got.toString(16)}, want ${w === null ? 'nan' : w.toString(16)}`);
+          out.dchecked++;
+        }
+      }
+    }
     return out;
-  }, cases);
+  }, [cases, dcases]);
   console.log(`lanes per build: ${JSON.stringify(result.lanes)}`);
   console.log(`checked ${result.checked} values (${cases.length} conformance vectors x 2 builds x 2 paths)`);
+  console.log(`checked ${result.dchecked} value and gradient components (${dcases.length} derivative vectors x 2 builds, scalar = x8 = batch fill)`);
   for (const m of result.mismatches.slice(0, 20)) console.log(`MISMATCH ${m}`);
   failed += result.mismatches.length;
   if (result.lanes.simd128 !== 4 || result.lanes.scalar !== 1) {

@@ -3,8 +3,9 @@
 //! 1. Fills a 60-pixel LED-strip brightness buffer with animated 2D noise, as firmware
 //!    would (a grid fill: one row of 60 samples per frame).
 //! 2. Checks every conformance vector of `tests/data/` on the scalar, 4-lane and 8-lane
-//!    paths of both hash strategies and through the batch fill, and exits non-zero on the
-//!    first mismatch.
+//!    paths of both hash strategies and through the batch fill, and every derivative
+//!    vector (value and gradient) on the scalar `noiseN_d` and on 4 and 8 lanes of both
+//!    hash sources; exits non-zero on the first mismatch.
 //!
 //! Run under QEMU: `cargo run --release` in this folder (see the README).
 #![no_std]
@@ -13,7 +14,7 @@
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
 use mnoise::wide::{f32x4, f32x8};
-use mnoise::{Grid, compute, table};
+use mnoise::{Grid, HashSource, ModifiedNoise, compute, table};
 use panic_semihosting as _;
 
 const DATA: [&str; 4] = [
@@ -21,6 +22,13 @@ const DATA: [&str; 4] = [
     include_str!("../../../tests/data/noise2.txt"),
     include_str!("../../../tests/data/noise3.txt"),
     include_str!("../../../tests/data/noise4.txt"),
+];
+
+const DDATA: [&str; 4] = [
+    include_str!("../../../tests/data/dnoise1.txt"),
+    include_str!("../../../tests/data/dnoise2.txt"),
+    include_str!("../../../tests/data/dnoise3.txt"),
+    include_str!("../../../tests/data/dnoise4.txt"),
 ];
 
 fn same(a: f32, b: f32) -> bool {
@@ -76,6 +84,99 @@ fn check(dim: usize, p: [f32; 4], want: f32) -> Result<(), &'static str> {
     };
     for (name, v) in got {
         if !same(v, want) {
+            return Err(name);
+        }
+    }
+    Ok(())
+}
+
+/// Value and gradient (`[v, d/dx, ..]`, unused entries 0) of every derivative path at one
+/// point; `Err(path)` names the first one that differs from `want`.
+fn check_d(dim: usize, p: [f32; 4], want: [f32; 5]) -> Result<(), &'static str> {
+    let [x, y, z, w] = p;
+    let pack = |v: f32, g: &[f32]| {
+        let mut r = [0f32; 5];
+        r[0] = v;
+        r[1..=g.len()].copy_from_slice(g);
+        r
+    };
+    let scalar = match dim {
+        1 => {
+            let (v, g) = mnoise::noise1_d(x);
+            pack(v, &g)
+        }
+        2 => {
+            let (v, g) = mnoise::noise2_d(x, y);
+            pack(v, &g)
+        }
+        3 => {
+            let (v, g) = mnoise::noise3_d(x, y, z);
+            pack(v, &g)
+        }
+        _ => {
+            let (v, g) = mnoise::noise4_d(x, y, z, w);
+            pack(v, &g)
+        }
+    };
+    let mut got = [("scalar noiseN_d", scalar); 5];
+    for (h, hash) in [HashSource::Compute, HashSource::Table]
+        .into_iter()
+        .enumerate()
+    {
+        let n = ModifiedNoise::default().with_hash(hash);
+        let (x4, y4, z4, w4) = (
+            f32x4::splat(x),
+            f32x4::splat(y),
+            f32x4::splat(z),
+            f32x4::splat(w),
+        );
+        let (x8, y8, z8, w8) = (
+            f32x8::splat(x),
+            f32x8::splat(y),
+            f32x8::splat(z),
+            f32x8::splat(w),
+        );
+        let lane4 = |v: f32x4, g: &[f32x4]| {
+            let mut r = [0f32; 5];
+            r[0] = v.to_array()[2];
+            for (o, c) in r[1..].iter_mut().zip(g) {
+                *o = c.to_array()[2];
+            }
+            r
+        };
+        let lane8 = |v: f32x8, g: &[f32x8]| {
+            let mut r = [0f32; 5];
+            r[0] = v.to_array()[6];
+            for (o, c) in r[1..].iter_mut().zip(g) {
+                *o = c.to_array()[6];
+            }
+            r
+        };
+        let (r4, r8) = match dim {
+            1 => {
+                let ((a, ga), (b, gb)) = (n.noise1_d(x4), n.noise1_d(x8));
+                (lane4(a, &ga), lane8(b, &gb))
+            }
+            2 => {
+                let ((a, ga), (b, gb)) = (n.noise2_d(x4, y4), n.noise2_d(x8, y8));
+                (lane4(a, &ga), lane8(b, &gb))
+            }
+            3 => {
+                let ((a, ga), (b, gb)) = (n.noise3_d(x4, y4, z4), n.noise3_d(x8, y8, z8));
+                (lane4(a, &ga), lane8(b, &gb))
+            }
+            _ => {
+                let a = n.noise4_d(x4, y4, z4, w4);
+                let b = n.noise4_d(x8, y8, z8, w8);
+                (lane4(a.0, &a.1), lane8(b.0, &b.1))
+            }
+        };
+        let names = [["compute x4", "compute x8"], ["table x4", "table x8"]][h];
+        got[1 + 2 * h] = (names[0], r4);
+        got[2 + 2 * h] = (names[1], r8);
+    }
+    for (name, r) in got {
+        if !r.iter().zip(&want).take(dim + 1).all(|(a, b)| same(*a, *b)) {
             return Err(name);
         }
     }
@@ -141,6 +242,43 @@ fn main() -> ! {
     hprintln!(
         "conformance: {} vectors, 6 paths each and the batch fill: all equal",
         checked
+    );
+
+    // 3. The derivative vectors: value and gradient, on 5 paths each.
+    let mut checked_d = 0u32;
+    for (d, text) in DDATA.iter().enumerate() {
+        let dim = d + 1;
+        for line in text
+            .lines()
+            .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        {
+            let mut fields = line.split_whitespace();
+            let mut p = [0f32; 4];
+            for c in p.iter_mut().take(dim) {
+                *c = f32::from_bits(hex(fields.next().unwrap_or("0")));
+            }
+            let mut want = [0f32; 5];
+            for o in want.iter_mut().take(dim + 1) {
+                *o = match fields.next() {
+                    Some("nan") => f32::NAN,
+                    Some(b) => f32::from_bits(hex(b)),
+                    None => panic!("short line: {line}"),
+                };
+            }
+            if let Err(path) = check_d(dim, p, want) {
+                hprintln!("MISMATCH noise{}_d {:?} on {}", dim, &p[..dim], path);
+                debug::exit(debug::EXIT_FAILURE);
+            }
+            checked_d += 1;
+        }
+    }
+    if checked_d == 0 {
+        hprintln!("no derivative vectors read");
+        debug::exit(debug::EXIT_FAILURE);
+    }
+    hprintln!(
+        "derivatives: {} vectors, 5 paths each: value and gradient all equal",
+        checked_d
     );
     debug::exit(debug::EXIT_SUCCESS);
     loop {

@@ -133,3 +133,68 @@ pub extern "C" fn lanes_bits(dim: u32, x: u32, y: u32, z: u32, w: u32) -> u32 {
         lane.to_bits()
     }
 }
+
+/// Component `k` of the value and gradient at one point (`dim` 1 to 4; `k` 0 the value,
+/// `k` 1..=dim the derivative along axis `k - 1`), as bits, from the scalar `noiseN_d`
+/// after checking it against the 8-lane `ModifiedNoise::noiseN_d` and the derivative batch
+/// fill (a disagreement returns the marker of `lanes_bits`).
+#[unsafe(no_mangle)]
+pub extern "C" fn dnoise_bits(dim: u32, k: u32, x: u32, y: u32, z: u32, w: u32) -> u32 {
+    use mnoise::ModifiedNoise;
+    use mnoise::wide::f32x8;
+    let p = [x, y, z, w].map(f32::from_bits);
+    let v = p.map(f32x8::splat);
+    let n = ModifiedNoise::default();
+    let mut scalar = [0f32; 5];
+    let mut lane = [0f32; 5];
+    let mut put = |s: (f32, &[f32]), l: (f32x8, &[f32x8])| {
+        scalar[0] = s.0;
+        scalar[1..=s.1.len()].copy_from_slice(s.1);
+        lane[0] = l.0.to_array()[3];
+        for (o, c) in lane[1..].iter_mut().zip(l.1) {
+            *o = c.to_array()[3];
+        }
+    };
+    match dim {
+        1 => {
+            let (s, l) = (mnoise::noise1_d(p[0]), n.noise1_d(v[0]));
+            put((s.0, &s.1), (l.0, &l.1));
+        }
+        2 => {
+            let (s, l) = (mnoise::noise2_d(p[0], p[1]), n.noise2_d(v[0], v[1]));
+            put((s.0, &s.1), (l.0, &l.1));
+        }
+        3 => {
+            let s = mnoise::noise3_d(p[0], p[1], p[2]);
+            let l = n.noise3_d(v[0], v[1], v[2]);
+            put((s.0, &s.1), (l.0, &l.1));
+        }
+        _ => {
+            let s = mnoise::noise4_d(p[0], p[1], p[2], p[3]);
+            let l = n.noise4_d(v[0], v[1], v[2], v[3]);
+            put((s.0, &s.1), (l.0, &l.1));
+        }
+    }
+    // The batch fill with derivatives, on 3 copies of the point (a tail).
+    let c = p.map(|v| [v; 3]);
+    let mut out = [0f32; 3];
+    let mut g = [[0f32; 3]; 4];
+    let [g0, g1, g2, g3] = &mut g;
+    let r = match dim {
+        1 => n.fill1_d(&c[0], &mut out, [g0]),
+        2 => n.fill2_d(&c[0], &c[1], &mut out, [g0, g1]),
+        3 => n.fill3_d(&c[0], &c[1], &c[2], &mut out, [g0, g1, g2]),
+        _ => n.fill4_d(&c[0], &c[1], &c[2], &c[3], &mut out, [g0, g1, g2, g3]),
+    };
+    let mut fill = [out[2], 0.0, 0.0, 0.0, 0.0];
+    for (o, c) in fill[1..].iter_mut().zip(&g) {
+        *o = c[2];
+    }
+    let same = |a: f32, b: f32| (a.is_nan() && b.is_nan()) || a.to_bits() == b.to_bits();
+    let k = (k as usize).min(dim.clamp(1, 4) as usize);
+    if r.is_err() || !same(scalar[k], lane[k]) || !same(scalar[k], fill[k]) {
+        0x7F80_0BAD
+    } else {
+        scalar[k].to_bits()
+    }
+}
