@@ -47,9 +47,13 @@ const CASES: &[&str] = &[
     "fill3 seeded compute",
     "fill3 seeded table",
     "grid3 64^3 1/16 seeded compute",
+    "fill1 compute",
+    "fill1 deriv compute",
     "fill2 compute",
     "fill2 deriv compute",
     "fill3 deriv compute",
+    "fill4 compute",
+    "fill4 deriv compute",
     "grid2 512x512 1/16 deriv compute",
     "grid3 64^3 1/16 deriv compute",
     "grid2 512x512 1/16 compute",
@@ -79,8 +83,24 @@ macro_rules! lanes {
 fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> usize {
     let dim = case.as_bytes()[0].wrapping_sub(b'0') as usize;
     let [x, y, z, w] = &p.c;
+    if case == "fill1 compute" {
+        mnoise::fill1_with(HashSource::Compute, &x[..N], &mut out[..N]).unwrap();
+        return N;
+    }
     if case == "fill2 compute" {
         mnoise::fill2_with(HashSource::Compute, &x[..N], &y[..N], &mut out[..N]).unwrap();
+        return N;
+    }
+    if case == "fill4 compute" {
+        mnoise::fill4_with(
+            HashSource::Compute,
+            &x[..N],
+            &y[..N],
+            &z[..N],
+            &w[..N],
+            &mut out[..N],
+        )
+        .unwrap();
         return N;
     }
     if case.contains("deriv") {
@@ -95,7 +115,10 @@ fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> u
         let g3 = Grid::new([64, 64, 64])
             .with_step([1.0 / 16.0; 3])
             .with_origin([0.25, -3.5, 7.0]);
-        return if case.starts_with("fill2") {
+        return if case.starts_with("fill1") {
+            n.fill1_d(&x[..N], &mut out[..N], [&mut a[..N]]).unwrap();
+            N
+        } else if case.starts_with("fill2") {
             n.fill2_d(&x[..N], &y[..N], &mut out[..N], [&mut a[..N], &mut b[..N]])
                 .unwrap();
             N
@@ -106,6 +129,19 @@ fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> u
                 &z[..N],
                 &mut out[..N],
                 [&mut a[..N], &mut b[..N], &mut c[..N]],
+            )
+            .unwrap();
+            N
+        } else if case.starts_with("fill4") {
+            // A fourth gradient output: the first one's buffer, split.
+            let (a, d) = a.split_at_mut(N);
+            n.fill4_d(
+                &x[..N],
+                &y[..N],
+                &z[..N],
+                &w[..N],
+                &mut out[..N],
+                [a, &mut b[..N], &mut c[..N], &mut d[..N]],
             )
             .unwrap();
             N

@@ -196,20 +196,44 @@ impl Lane for F8 {
 /// The batch lanes on the AVX2 path, as on a `-C target-cpu=x86-64-v3` build: four
 /// vectors side by side in 1D and 2D, two in 3D and 4D (see `fill::BatchLanes`).
 pub(crate) trait Avx2Lanes {
+    /// The lanes of the value fills.
     type L: Lane;
+    /// The lanes of the fills with a gradient (see `fill::BatchLanes`).
+    type D: Lane;
+}
+
+/// The AVX2 lanes of a fill without (`false`) or with (`true`) a gradient.
+pub(crate) trait Avx2Pick<const D: bool> {
+    type L: Lane;
+}
+impl<const N: usize> Avx2Pick<false> for Dim<N>
+where
+    Dim<N>: Avx2Lanes,
+{
+    type L = <Dim<N> as Avx2Lanes>::L;
+}
+impl<const N: usize> Avx2Pick<true> for Dim<N>
+where
+    Dim<N>: Avx2Lanes,
+{
+    type L = <Dim<N> as Avx2Lanes>::D;
 }
 
 impl Avx2Lanes for Dim<1> {
     type L = Pair<Pair<F8>>;
+    type D = Pair<Pair<F8>>;
 }
 impl Avx2Lanes for Dim<2> {
     type L = Pair<Pair<F8>>;
+    type D = Pair<Pair<F8>>;
 }
 impl Avx2Lanes for Dim<3> {
     type L = Pair<F8>;
+    type D = Pair<F8>;
 }
 impl Avx2Lanes for Dim<4> {
     type L = Pair<F8>;
+    type D = F8;
 }
 
 /// 0: not checked yet, 1: no AVX2, 2: AVX2.
@@ -291,16 +315,16 @@ on_avx2! {
     /// The batch fill of `noise` (with `D`, and its gradient) on AVX2.
     fn try_noise_points / noise_points_avx2<const N: usize, const G: usize, const D: bool>(
         hash: HashSource, off: [u32; 4], inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G])
-        where [Dim<N>: Avx2Lanes, NoiseFields<D>: NoiseFieldsFor<N, G>]
-    => crate::fill::noise_points::<<Dim<N> as Avx2Lanes>::L, N, G, D>(hash, off, inputs, out, grads)
+        where [Dim<N>: Avx2Pick<D>, NoiseFields<D>: NoiseFieldsFor<N, G>]
+    => crate::fill::noise_points::<<Dim<N> as Avx2Pick<D>>::L, N, G, D>(hash, off, inputs, out, grads)
 }
 
 on_avx2! {
     /// The batch fill of a fractal (with `D`, and its gradient) on AVX2.
     fn try_fractal_points / fractal_points_avx2<const N: usize, const G: usize, const D: bool>(
         f: &Fractal, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G])
-        where [Dim<N>: Avx2Lanes, FractalFields<D>: FractalFieldsFor<N, G>]
-    => crate::fractal::fractal_points::<<Dim<N> as Avx2Lanes>::L, N, G, D>(f, inputs, out, grads)
+        where [Dim<N>: Avx2Pick<D>, FractalFields<D>: FractalFieldsFor<N, G>]
+    => crate::fractal::fractal_points::<<Dim<N> as Avx2Pick<D>>::L, N, G, D>(f, inputs, out, grads)
 }
 
 on_avx2! {
@@ -308,7 +332,7 @@ on_avx2! {
     fn try_fractal_grid_d / fractal_grid_d_avx2<const N: usize>(
         f: &Fractal, grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N])
         where [Dim<N>: Avx2Lanes, FractalFields<true>: FractalFieldsFor<N, N>]
-    => crate::fractal::fractal_grid_d::<<Dim<N> as Avx2Lanes>::L, N>(f, grid, out, grads)
+    => crate::fractal::fractal_grid_d::<<Dim<N> as Avx2Lanes>::D, N>(f, grid, out, grads)
 }
 
 /// The grid lanes on the AVX2 path: one `F8`, as on an x86-64-v3 build.
@@ -335,7 +359,7 @@ on_avx2! {
     fn try_noise_grid_d / noise_grid_d_avx2<const N: usize>(
         hash: HashSource, off: [u32; 4], grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N])
         where [Dim<N>: Avx2Lanes, NoiseFields<true>: NoiseFieldsFor<N, N>]
-    => crate::grid::noise_grid_d::<<Dim<N> as Avx2Lanes>::L, N>(hash, off, grid, out, grads)
+    => crate::grid::noise_grid_d::<<Dim<N> as Avx2Lanes>::D, N>(hash, off, grid, out, grads)
 }
 
 on_avx2! {

@@ -35,7 +35,10 @@ pub(crate) struct Dim<const N: usize>;
     not(target_feature = "avx2")
 )))]
 pub(crate) trait BatchLanes {
+    /// The lanes of the value fills.
     type L: Lane;
+    /// The lanes of the fills with a gradient (more live state per lane).
+    type D: Lane;
 }
 /// (With run-time dispatch, every dimension also has its AVX2 lanes.)
 #[cfg(all(
@@ -44,7 +47,41 @@ pub(crate) trait BatchLanes {
     not(target_feature = "avx2")
 ))]
 pub(crate) trait BatchLanes: crate::avx2::Avx2Lanes {
+    /// The lanes of the value fills.
     type L: Lane;
+    /// The lanes of the fills with a gradient (more live state per lane).
+    type D: Lane;
+}
+
+/// The batch lanes of a fill without (`false`) or with (`true`) a gradient.
+#[cfg(not(all(
+    feature = "runtime-dispatch",
+    target_arch = "x86_64",
+    not(target_feature = "avx2")
+)))]
+pub(crate) trait PickLanes<const D: bool> {
+    type L: Lane;
+}
+/// (With run-time dispatch, also on AVX2.)
+#[cfg(all(
+    feature = "runtime-dispatch",
+    target_arch = "x86_64",
+    not(target_feature = "avx2")
+))]
+pub(crate) trait PickLanes<const D: bool>: crate::avx2::Avx2Pick<D> {
+    type L: Lane;
+}
+impl<const N: usize> PickLanes<false> for Dim<N>
+where
+    Dim<N>: BatchLanes,
+{
+    type L = <Dim<N> as BatchLanes>::L;
+}
+impl<const N: usize> PickLanes<true> for Dim<N>
+where
+    Dim<N>: BatchLanes,
+{
+    type L = <Dim<N> as BatchLanes>::D;
 }
 
 #[cfg(any(target_arch = "x86_64", target_arch = "x86"))]
@@ -65,22 +102,30 @@ mod batch_lanes {
 
     impl BatchLanes for Dim<1> {
         type L = Low;
+        type D = Low;
     }
     impl BatchLanes for Dim<2> {
         type L = Low;
+        type D = Low;
     }
     impl BatchLanes for Dim<3> {
         type L = Three;
+        type D = Three;
     }
     /// 4D (not measured separately): two vectors everywhere.
     impl BatchLanes for Dim<4> {
         type L = Pair<Widest>;
+        /// With a gradient, one vector: on two, LLVM keeps the 4D state in memory
+        /// (`fill4_d` on AVX2: 521.8 instructions per sample on two `f32x8`, 211.2 on one;
+        /// `fill4` 99.6 and 103.0; `cargo bench --bench instructions`).
+        type D = Widest;
     }
 }
 
 #[cfg(not(any(target_arch = "x86_64", target_arch = "x86")))]
 impl<const N: usize> BatchLanes for Dim<N> {
     type L = Widest;
+    type D = Widest;
 }
 
 /// Where the lattice hash comes from. Both give identical bits; only speed differs.
@@ -316,7 +361,7 @@ pub(crate) fn fill_noise<const N: usize, const G: usize, const D: bool>(
     mut grads: [&mut [f32]; G],
 ) -> Result<(), LengthMismatch>
 where
-    Dim<N>: BatchLanes,
+    Dim<N>: BatchLanes + PickLanes<D>,
     NoiseFields<D>: NoiseFieldsFor<N, G>,
 {
     check_lengths(function, inputs, out.len(), lens(&grads))?;
@@ -328,7 +373,7 @@ where
     if crate::avx2::try_noise_points::<N, G, D>(hash, off, inputs, out, &mut grads) {
         return Ok(());
     }
-    noise_points::<<Dim<N> as BatchLanes>::L, N, G, D>(hash, off, inputs, out, &mut grads);
+    noise_points::<<Dim<N> as PickLanes<D>>::L, N, G, D>(hash, off, inputs, out, &mut grads);
     Ok(())
 }
 

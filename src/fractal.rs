@@ -1,8 +1,8 @@
 //! Fractal sums of octaves: fBm, turbulence and ridged noise, on every path.
 
 use crate::fill::{
-    BatchLanes, Dim, HashSource, LengthMismatch, PointField, Widest, check_lengths, fill_points,
-    lens,
+    BatchLanes, Dim, HashSource, LengthMismatch, PickLanes, PointField, Widest, check_lengths,
+    fill_points, lens,
 };
 use crate::grid::{ChunkFill, Emit, Grid, GridMismatch, GridScratch, grid_chunks, grid_engine};
 use crate::hash::offsets;
@@ -369,7 +369,7 @@ fn fill_with<const N: usize, const G: usize, const D: bool>(
     mut grads: [&mut [f32]; G],
 ) -> Result<(), LengthMismatch>
 where
-    Dim<N>: BatchLanes,
+    Dim<N>: BatchLanes + PickLanes<D>,
     FractalFields<D>: FractalFieldsFor<N, G>,
 {
     check_lengths(function, inputs, out.len(), lens(&grads))?;
@@ -381,7 +381,7 @@ where
     if crate::avx2::try_fractal_points::<N, G, D>(f, inputs, out, &mut grads) {
         return Ok(());
     }
-    fractal_points::<<Dim<N> as BatchLanes>::L, N, G, D>(f, inputs, out, &mut grads);
+    fractal_points::<<Dim<N> as PickLanes<D>>::L, N, G, D>(f, inputs, out, &mut grads);
     Ok(())
 }
 
@@ -502,7 +502,7 @@ where
     if crate::avx2::try_fractal_grid_d::<N>(f, grid, out, &mut grads) {
         return Ok(());
     }
-    fractal_grid_d::<<Dim<N> as BatchLanes>::L, N>(f, grid, out, &mut grads);
+    fractal_grid_d::<<Dim<N> as BatchLanes>::D, N>(f, grid, out, &mut grads);
     Ok(())
 }
 

@@ -529,7 +529,7 @@ where
     if crate::avx2::try_noise_grid_d::<N>(hash, off, grid, out, &mut grads) {
         return Ok(());
     }
-    noise_grid_d::<<Dim<N> as BatchLanes>::L, N>(hash, off, grid, out, &mut grads);
+    noise_grid_d::<<Dim<N> as BatchLanes>::D, N>(hash, off, grid, out, &mut grads);
     Ok(())
 }
 
