@@ -245,7 +245,8 @@ pub(crate) fn check_lengths<const N: usize, const G: usize>(
 }
 
 /// The lengths of gradient output slices.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn lens<const G: usize>(grads: &[&mut [f32]; G]) -> [usize; G] {
     let mut l = [0; G];
     for (l, g) in l.iter_mut().zip(grads) {
@@ -272,7 +273,8 @@ pub(crate) struct NoiseField<S, const SEEDED: bool, const D: bool> {
 }
 
 impl<S, const SEEDED: bool, const D: bool> NoiseField<S, SEEDED, D> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     pub(crate) fn new(off: [u32; 4]) -> Self {
         NoiseField {
             off,
@@ -280,7 +282,8 @@ impl<S, const SEEDED: bool, const D: bool> NoiseField<S, SEEDED, D> {
         }
     }
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn off(&self) -> Option<&[u32; 4]> {
         if SEEDED { Some(&self.off) } else { None }
     }
@@ -289,7 +292,8 @@ impl<S, const SEEDED: bool, const D: bool> NoiseField<S, SEEDED, D> {
 impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointField<L, N, 0>
     for NoiseField<S, SEEDED, false>
 {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn eval(&self, p: [L; N]) -> (L, [L; 0]) {
         (kernel::noise::<L, S, N>(p, self.off()), [])
     }
@@ -298,7 +302,8 @@ impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointFiel
 impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointField<L, N, N>
     for NoiseField<S, SEEDED, true>
 {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn eval(&self, p: [L; N]) -> (L, [L; N]) {
         kernel::noise_d::<L, S, N>(p, self.off())
     }
@@ -306,7 +311,8 @@ impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointFiel
 
 /// `out[i], grads[..][i] = field(inputs[..][i])` on `L` lanes; the last partial vector is
 /// padded with zeros and only its real lanes are written. Lengths must have been checked.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn fill_points<L: Lane, const N: usize, const G: usize>(
     inputs: [&[f32]; N],
     out: &mut [f32],
@@ -351,7 +357,8 @@ pub(crate) fn fill_points<L: Lane, const N: usize, const G: usize>(
 
 /// `noise` (and with `D` its gradient, `G = N` outputs) of dimension `N` at every point of
 /// the inputs, with the chosen hash source and a seed's lattice offsets.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn fill_noise<const N: usize, const G: usize, const D: bool>(
     function: &'static str,
     hash: HashSource,
@@ -397,7 +404,8 @@ pub(crate) trait NoiseFieldsFor<const N: usize, const G: usize> {
 macro_rules! noise_fields {
     ($d:literal, $g:tt) => {
         impl<const N: usize> NoiseFieldsFor<N, $g> for NoiseFields<$d> {
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
+            #[cfg_attr(debug_assertions, inline)]
             fn run<L: Lane>(
                 hash: HashSource,
                 off: [u32; 4],
@@ -444,7 +452,8 @@ noise_fields!(true, N);
 
 /// The batch fill of `noise` (with `D`, and its gradient) on lanes `L`. Lengths must have
 /// been checked.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn noise_points<L: Lane, const N: usize, const G: usize, const D: bool>(
     hash: HashSource,
     off: [u32; 4],

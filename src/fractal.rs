@@ -203,7 +203,8 @@ impl Fractal {
 
 /// The term an octave contributes (for `DampedFbm`, the undamped noise: the damping needs
 /// the gradient and is applied by [`eval_carry`]).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn term<L: Lane, const N: usize>(kind: FractalKind, n: L) -> L {
     match kind {
         FractalKind::Fbm | FractalKind::DampedFbm => n,
@@ -225,7 +226,8 @@ struct FractalField<'a, S, const D: bool> {
 }
 
 impl<'a, S, const D: bool> FractalField<'a, S, D> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn new(f: &'a Fractal, scale: (f32, f32)) -> Self {
         FractalField {
             f,
@@ -239,7 +241,8 @@ impl<'a, S, const D: bool> FractalField<'a, S, D> {
 impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, 0>
     for FractalField<'_, S, false>
 {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn eval(&self, p: [L; N]) -> (L, [L; 0]) {
         (
             eval_carry::<L, S, N, false>(self.f, self.scale, &self.off, p).0,
@@ -251,7 +254,8 @@ impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, 0>
 impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, N>
     for FractalField<'_, S, true>
 {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn eval(&self, p: [L; N]) -> (L, [L; N]) {
         eval_carry::<L, S, N, true>(self.f, self.scale, &self.off, p)
     }
@@ -264,14 +268,16 @@ struct Accumulate<const N: usize> {
 }
 
 impl<L: Lane, const N: usize> Emit<L> for Accumulate<N> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn emit(&self, n: L, old: L) -> L {
         old + L::splat(self.amp) * term::<L, N>(self.kind, n)
     }
 }
 
 /// `clamp(sum * norm)` to `[lo, 1]`; NaN stays NaN.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn finish<L: Lane>(norm: f32, lo: f32, sum: L) -> L {
     let r = sum * L::splat(norm);
     let r = L::select_lt(L::splat(1.0), r, L::splat(1.0), r);
@@ -281,7 +287,8 @@ fn finish<L: Lane>(norm: f32, lo: f32, sum: L) -> L {
 /// The fractal at `p` on lanes `L` and, with `D`, its gradient (every path but the value
 /// grid, which sums octave by octave with the same operations). The order of operations is
 /// the one of [`Fractal`]'s docs.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn eval_carry<L: Lane, S: kernel::Strategy, const N: usize, const D: bool>(
     f: &Fractal,
     (norm, lo): (f32, f32),
@@ -351,7 +358,8 @@ fn eval_carry<L: Lane, S: kernel::Strategy, const N: usize, const D: bool>(
     (finish(norm, lo, sum), grad)
 }
 
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn eval_with<L: Lane, const N: usize, const D: bool>(f: &Fractal, p: [L; N]) -> (L, [L; N]) {
     let off = offsets(f.seed);
     match f.hash {
@@ -360,7 +368,8 @@ fn eval_with<L: Lane, const N: usize, const D: bool>(f: &Fractal, p: [L; N]) -> 
     }
 }
 
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn fill_with<const N: usize, const G: usize, const D: bool>(
     f: &Fractal,
     function: &'static str,
@@ -397,7 +406,8 @@ pub(crate) trait FractalFieldsFor<const N: usize, const G: usize> {
 macro_rules! fractal_fields {
     ($d:literal, $g:tt) => {
         impl<const N: usize> FractalFieldsFor<N, $g> for FractalFields<$d> {
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
+            #[cfg_attr(debug_assertions, inline)]
             fn run<L: Lane>(
                 f: &Fractal,
                 inputs: [&[f32]; N],
@@ -429,7 +439,8 @@ fractal_fields!(true, N);
 
 /// The batch fill of a fractal (with `D`, and its gradient) on lanes `L`. Lengths must
 /// have been checked.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn fractal_points<L: Lane, const N: usize, const G: usize, const D: bool>(
     f: &Fractal,
     inputs: [&[f32]; N],
@@ -452,13 +463,15 @@ impl<L: Lane, const N: usize, const G: usize, const D: bool> ChunkFill<N, G>
 where
     FractalFields<D>: FractalFieldsFor<N, G>,
 {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn fill(&self, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G]) {
         fractal_points::<L, N, G, D>(self.f, inputs, out, grads);
     }
 }
 
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn fill_grid_with<const N: usize>(
     f: &Fractal,
     function: &'static str,
@@ -481,7 +494,8 @@ where
     Ok(())
 }
 
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn fill_grid_with_d<const N: usize>(
     f: &Fractal,
     function: &'static str,
@@ -508,7 +522,8 @@ where
 
 /// The grid fill of a fractal with its gradient on lanes `L` (row by row through the batch
 /// fill). Lengths must have been checked.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn fractal_grid_d<L: Lane, const N: usize>(
     f: &Fractal,
     grid: &Grid<N>,
@@ -525,7 +540,8 @@ pub(crate) fn fractal_grid_d<L: Lane, const N: usize>(
 }
 
 /// The grid fill of a fractal on lanes `L`. Lengths must have been checked.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn fractal_grid<L: Lane, const N: usize>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
 where
     Dim<N>: GridScratch,

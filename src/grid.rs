@@ -206,7 +206,8 @@ pub(crate) trait CellSource {
 }
 
 impl CellSource for kernel::Compute {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn entry(x: u32, y: u32) -> u32 {
         let mut e = 0;
         for c in 0..4 {
@@ -217,7 +218,8 @@ impl CellSource for kernel::Compute {
 }
 
 impl CellSource for kernel::Table {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn entry(x: u32, y: u32) -> u32 {
         u32::from(CELLS[(x * PERIOD + y) as usize])
     }
@@ -248,21 +250,24 @@ pub(crate) struct Aligned<T>(T);
 
 impl<T> core::ops::Deref for Aligned<T> {
     type Target = T;
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn deref(&self) -> &T {
         &self.0
     }
 }
 
 impl<T> core::ops::DerefMut for Aligned<T> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn deref_mut(&mut self) -> &mut T {
         &mut self.0
     }
 }
 
 impl<const K: usize> AsMut<[u32]> for Aligned<[u32; K]> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn as_mut(&mut self) -> &mut [u32] {
         &mut self.0
     }
@@ -273,7 +278,8 @@ macro_rules! grid_scratch {
         impl GridScratch for Dim<$n> {
             const COLS: usize = $cols;
             type Words = Aligned<[u32; (1 << $n) * $n * $cols]>;
-            #[inline(always)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
+            #[cfg_attr(debug_assertions, inline)]
             fn words() -> Self::Words {
                 Aligned([0; (1 << $n) * $n * $cols])
             }
@@ -291,7 +297,8 @@ grid_scratch! {
 
 /// The value of corner `C` at the vector of columns `v`: the signed x distance from the
 /// scratch, plus the other axes' distances signed by their masks, left to right.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn grid_corner<L: Lane, const N: usize, const C: usize>(
     words: &[u32],
     cols: usize,
@@ -319,7 +326,8 @@ pub(crate) trait Emit<L> {
 pub(crate) struct Store;
 
 impl<L> Emit<L> for Store {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn emit(&self, n: L, _old: L) -> L {
         n
     }
@@ -328,7 +336,8 @@ impl<L> Emit<L> for Store {
 /// The grid engine. For every sample, `emit.emit(noise, old)` gives the value stored over
 /// the `old` value of `out` (the noise at coordinate `coord(k, t)` on each axis `k`, with
 /// the lattice offsets `off` of a seed).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
     size: [usize; N],
     off: [u32; 4],
@@ -462,7 +471,8 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
 }
 
 /// Fills a grid with noise. Lengths must have been checked.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn fill_grid_noise<const N: usize>(
     function: &'static str,
     hash: HashSource,
@@ -487,7 +497,8 @@ where
 }
 
 /// The grid fill of `noise` on lanes `L`. Lengths must have been checked.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn noise_grid<L: Lane, const N: usize>(
     hash: HashSource,
     off: [u32; 4],
@@ -507,7 +518,8 @@ pub(crate) fn noise_grid<L: Lane, const N: usize>(
 
 /// Fills a grid with noise and its gradient (row by row, in column chunks, through the
 /// batch kernel: bits of the scalar `noiseN_d` at each sample's coordinate).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn fill_grid_noise_d<const N: usize>(
     function: &'static str,
     hash: HashSource,
@@ -534,7 +546,8 @@ where
 }
 
 /// The grid fill with derivatives on lanes `L`. Lengths must have been checked.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn noise_grid_d<L: Lane, const N: usize>(
     hash: HashSource,
     off: [u32; 4],
@@ -573,7 +586,8 @@ impl<L: Lane, const N: usize> ChunkFill<N, N> for NoiseChunk<L>
 where
     NoiseFields<true>: NoiseFieldsFor<N, N>,
 {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn fill(&self, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; N]) {
         noise_points::<L, N, N, true>(self.hash, self.off, inputs, out, grads);
     }
@@ -582,7 +596,8 @@ where
 /// A grid filled through a batch fill: row by row, in chunks of up to `MAX_COLS` columns,
 /// with the sample coordinates of `Grid::coord` (so the bits of the point functions at each
 /// sample). Lengths must have been checked.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn grid_chunks<const N: usize, const G: usize>(
     grid: &Grid<N>,
     out: &mut [f32],

@@ -4,6 +4,13 @@
 //! The order of every floating-point operation is the one docs/SPEC.md section 3 fixes; the
 //! hash arithmetic is exact (all values are small integers held in `f32`), so its order
 //! is free.
+//!
+//! Inlining: the kernel and the fills around it are `#[inline(always)]` in optimized
+//! builds (so that each fill is one loop on its lanes, inside its `#[target_feature]`
+//! entry where there is one) and only `#[inline]` with `debug_assertions`. Unoptimized,
+//! everything forced inline gives every temporary of every inlined variant its own stack
+//! slot: the debug build of the AVX2 derivative fill had a 2.1 MB frame and overflowed a
+//! test thread's 2 MiB stack. The lane types' own methods stay `#[inline(always)]`.
 
 use crate::hash::{CELLS, PERIOD, ROW};
 use crate::lane::Lane;
@@ -53,7 +60,8 @@ pub(crate) struct Axis<L> {
 
 impl<L: Lane> Axis<L> {
     /// All terms zero (an initial value for arrays).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     pub(crate) fn zero() -> Self {
         let zero = L::splat(0.0);
         Axis {
@@ -66,7 +74,8 @@ impl<L: Lane> Axis<L> {
 }
 
 /// The per-axis terms of coordinate `c` (docs/SPEC.md sections 1 and 3).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn axis<L: Lane>(c: L) -> Axis<L> {
     let fl = c.floor();
     let f = c - fl;
@@ -89,7 +98,8 @@ pub(crate) fn axis<L: Lane>(c: L) -> Axis<L> {
 /// `v*v <= 14641` is exact; `vv/61 - (0.5 - 0.5/61)` lies within 0.4919 of the quotient
 /// `floor(vv/61)` (the computed value within 3e-5 of that), so rounding it to nearest gives
 /// the quotient and `vv - 61q` is the remainder, all exact.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn perm<L: Lane>(v: L) -> L {
     const BIAS: f32 = 0.5 / 61.0 - 0.5;
     let vv = v * v;
@@ -98,7 +108,8 @@ fn perm<L: Lane>(v: L) -> L {
 }
 
 /// `v mod 61` for integer-valued lanes `0 <= v <= 121`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn wrap61<L: Lane>(v: L) -> L {
     v - L::select_ge(v, L::splat(61.0), L::splat(61.0), L::splat(0.0))
 }
@@ -120,12 +131,14 @@ pub(crate) enum Compute {}
 impl Strategy for Compute {
     const BASE: [u32; MAX_CORNERS] = [0; MAX_CORNERS];
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn corners<L: Lane, const N: usize>(i: &[L; N]) -> [L::Bits; MAX_CORNERS] {
         // Each corner's chain on its own, innermost (last axis) first; the corner is a
         // const parameter, so the code is straight-line and the chain prefixes that corners
         // share are computed once (common subexpressions of pure arithmetic).
-        #[inline(always)]
+        #[cfg_attr(not(debug_assertions), inline(always))]
+        #[cfg_attr(debug_assertions, inline)]
         fn chain<L: Lane, const N: usize, const C: usize>(i: &[L; N]) -> L::Bits {
             let mut h = L::splat(0.0);
             if C < 1 << N {
@@ -146,7 +159,8 @@ pub(crate) enum Table {}
 impl Strategy for Table {
     const BASE: [u32; MAX_CORNERS] = [0, 4, 8, 12, 0, 4, 8, 12, 0, 4, 8, 12, 0, 4, 8, 12];
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn corners<L: Lane, const N: usize>(i: &[L; N]) -> [L::Bits; MAX_CORNERS] {
         let row0 = i[0] * L::splat(PERIOD as f32);
         let mut out = [L::splat(0.0).to_bits(); MAX_CORNERS];
@@ -178,7 +192,8 @@ impl Strategy for Table {
 
 /// The value of corner `C`: its signed distances summed left to right,
 /// `((dx + dy) + dz) + dw`; zero for the corners a dimension does not have.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn corner<L: Lane, S: Strategy, const N: usize, const C: usize>(
     ax: &[Axis<L>; N],
     h: &[L::Bits; MAX_CORNERS],
@@ -196,7 +211,8 @@ fn corner<L: Lane, S: Strategy, const N: usize, const C: usize>(
 }
 
 /// Corner `C`'s distance on axis `k`, signed by its gradient component.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn corner_term<L: Lane, S: Strategy, const C: usize>(
     a: &Axis<L>,
     h: &[L::Bits; MAX_CORNERS],
@@ -207,21 +223,24 @@ fn corner_term<L: Lane, S: Strategy, const C: usize>(
 }
 
 /// `a + t*(b - a)`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn lerp<L: Lane>(t: L, a: L, b: L) -> L {
     a + t * (b - a)
 }
 
 /// The lattice index `i` shifted by a seed's offset `o` (`0..61`): `(i + o) mod 61`
 /// (docs/SPEC.md section 6).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn shift<L: Lane>(i: L, o: u32) -> L {
     wrap61(i + L::splat(o as f32))
 }
 
 /// The offsets as the kernel takes them: `None` for a seed without offsets (seed 0), so
 /// that such calls do no index shift at all.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn seed_offsets(off: &[u32; 4]) -> Option<&[u32; 4]> {
     (*off != [0; 4]).then_some(off)
 }
@@ -230,7 +249,8 @@ pub(crate) fn seed_offsets(off: &[u32; 4]) -> Option<&[u32; 4]> {
 /// lays them out), with the lattice offsets `off` of a seed, or none (`None`: the unseeded
 /// noise, with no index shift at all, so that the unseeded paths compile to what they were
 /// without seeds).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn cell<L: Lane, S: Strategy, const N: usize>(
     p: [L; N],
     off: Option<&[u32; 4]>,
@@ -253,7 +273,8 @@ fn cell<L: Lane, S: Strategy, const N: usize>(
 
 /// Modified noise of dimension `N` at the point `p`, lane by lane, with the lattice
 /// offsets `off` of a seed (`None` for the unseeded noise).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn noise<L: Lane, S: Strategy, const N: usize>(p: [L; N], off: Option<&[u32; 4]>) -> L {
     let (ax, h) = cell::<L, S, N>(p, off);
     blend::<L, S, N>(&ax, &h)
@@ -262,7 +283,8 @@ pub(crate) fn noise<L: Lane, S: Strategy, const N: usize>(p: [L; N], off: Option
 /// Modified noise of dimension `N` at `p` and its analytic gradient (docs/SPEC.md section
 /// 5): the same kernel, carrying each corner's gradient components through the same
 /// interpolations. The value has the bits of [`noise`].
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn noise_d<L: Lane, S: Strategy, const N: usize>(
     p: [L; N],
     off: Option<&[u32; 4]>,
@@ -286,7 +308,8 @@ pub(crate) fn noise_d<L: Lane, S: Strategy, const N: usize>(
 
 /// Corner `C`'s gradient component on axis `k`: `+1` or `-1` by its hash bit (the derivative
 /// of its signed distance); zero for the corners a dimension does not have.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn corner_slope<L: Lane, S: Strategy, const N: usize, const C: usize>(
     h: &[L::Bits; MAX_CORNERS],
     k: usize,
@@ -299,7 +322,8 @@ fn corner_slope<L: Lane, S: Strategy, const N: usize, const C: usize>(
 
 /// The noise value from the per-axis terms and the corner hashes (laid out as `S` lays
 /// them out): corner values, then interpolation.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn blend<L: Lane, S: Strategy, const N: usize>(
     ax: &[Axis<L>; N],
     h: &[L::Bits; MAX_CORNERS],
@@ -315,7 +339,8 @@ pub(crate) fn blend<L: Lane, S: Strategy, const N: usize>(
 /// The noise value from the corner values `v` (corner `c` has offset `(c >> k) & 1` on
 /// axis `k`) and the fades `s`: along x first (pairs of corners differing in bit 0), then
 /// y, z, w.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn interpolate<L: Lane, const N: usize>(s: &[L; N], v: [L; MAX_CORNERS]) -> L {
     let zero = L::splat(0.0);
     interpolate_carry::<L, N, false>(s, &[zero; N], v, [[zero; MAX_CORNERS]; N]).0
@@ -325,7 +350,8 @@ pub(crate) fn interpolate<L: Lane, const N: usize>(s: &[L; N], v: [L; MAX_CORNER
 /// every corner, carried along (docs/SPEC.md section 5: `diff = vB - vA`, `v = vA +
 /// t*diff`, `G_k = GA_k + t*(GB_k - GA_k)` for every `k`, then `G_a += ds_a * diff` on the
 /// axis `a` interpolated). Without `D` the gradient terms are not computed at all.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn interpolate_carry<L: Lane, const N: usize, const D: bool>(
     s: &[L; N],
     ds: &[L; N],

@@ -130,7 +130,8 @@ impl ModifiedNoise {
     }
 
     /// The noise of dimension `N` at `p` on lanes `L`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn eval<L: Lane, const N: usize>(&self, p: [L; N]) -> L {
         let off = kernel::seed_offsets(&self.off);
         match self.hash.unwrap_or(HashSource::Compute) {
@@ -140,7 +141,8 @@ impl ModifiedNoise {
     }
 
     /// The noise of dimension `N` and its gradient at `p` on lanes `L`.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
     fn eval_d<L: Lane, const N: usize>(&self, p: [L; N]) -> (L, [L; N]) {
         let off = kernel::seed_offsets(&self.off);
         match self.hash.unwrap_or(HashSource::Compute) {
