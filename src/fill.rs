@@ -26,8 +26,9 @@ pub(crate) struct Dim<const N: usize>;
 
 /// The lanes the batch fills of a dimension use: `Widest` vectors side by side
 /// ([`Pair`]), so that the hash chains of independent vectors overlap. On one vector the
-/// kernel is latency-bound on x86 (measured with `cd compare && cargo bench`, x86-64-v3:
-/// 3D points 6.7 ns/sample on one `f32x8`, 5.0 on two, 5.3 on four; 2D 2.9, 2.8, 2.2).
+/// kernel is latency-bound on x86. (The widths were chosen by timing one, two and four
+/// vectors with the peer comparison, x86-64-v3, edited by hand; no committed command
+/// reproduces that comparison, so its figures are not kept here.)
 /// Targets without x86 vectors keep one vector (their lanes are arrays, or unmeasured).
 #[cfg(not(all(
     feature = "runtime-dispatch",
@@ -257,9 +258,11 @@ pub(crate) fn lens<const G: usize>(grads: &[&mut [f32]; G]) -> [usize; G] {
 
 /// What a batch fill evaluates at a vector of points: a value and `G` more outputs (the
 /// gradient components of a fill with derivatives; none for a fill of values). A trait
-/// with an always-inlined method, not a closure: a closure body is a function of its own
-/// that the compiler may keep out of line, and on the AVX2 path (`avx2.rs`) everything must
-/// be inlined into the `#[target_feature]` entry function for its intrinsics to be inlined.
+/// with an `#[inline(always)]` method rather than a closure, because a closure cannot carry
+/// that attribute on stable Rust, and on the AVX2 path (`avx2.rs`) the kernel must be
+/// inlined into the `#[target_feature]` entry function for its intrinsics to be inlined.
+/// (Small closures, such as the grids' coordinate functions, are left to the inliner; a
+/// call left out of line would show in `cargo bench --bench instructions`.)
 pub(crate) trait PointField<L, const N: usize, const G: usize> {
     fn eval(&self, p: [L; N]) -> (L, [L; G]);
 }

@@ -198,8 +198,9 @@ fn corner<L: Lane, S: Strategy, const N: usize, const C: usize>(
     ax: &[Axis<L>; N],
     h: &[L::Bits; MAX_CORNERS],
 ) -> L {
-    // (Plain code, no closures, here and in everything the fills inline: a closure is a
-    // function of its own, which the AVX2 path of `avx2.rs` must not be left with.)
+    // (Plain code, no closures, in the kernel: a closure cannot be `#[inline(always)]` on
+    // stable Rust, and the AVX2 path of `avx2.rs` needs the kernel inlined into its
+    // `#[target_feature]` entry functions.)
     if C >= 1 << N {
         return L::splat(0.0);
     }

@@ -16,7 +16,8 @@ pub(crate) const SIGN: u32 = 0x8000_0000;
 /// The most lanes any `Lane` type has (the size of scratch buffers for one vector).
 pub(crate) const MAX_LANES: usize = 32;
 
-/// A vector of `f32` lanes (width 1, 4 or 8) and its `u32` companion.
+/// A vector of `f32` lanes and its `u32` companion: `f32` (1 lane), `f32x4`, `f32x8`,
+/// `f32x16`, the AVX2 dispatch's `F8`, and [`Pair`]s of them (up to [`MAX_LANES`] lanes).
 ///
 /// `pub` only so that the public, sealed [`Lanes`](crate::Lanes) can name it as its
 /// supertrait: this module is private, so no one outside the crate can name or implement it.

@@ -1,5 +1,7 @@
 //! Exhaustive sweeps, ignored by default (minutes in release; far longer in debug). CI
-//! runs them optimised: `cargo test --release --test exhaustive -- --ignored`.
+//! runs them optimised, with everything else: `cargo test --release -- --include-ignored`
+//! (this file alone: `cargo test --release --test exhaustive -- --ignored`; the floor sweep
+//! of every lane width is a unit test in `src/lane.rs`).
 //!
 //! - `noise1` on all 2^32 f32 bit patterns: the scalar reference against the table scalar
 //!   path and the 4- and 8-lane kernels of both strategies, bit for bit (NaN == NaN); and
