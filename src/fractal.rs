@@ -9,6 +9,17 @@ use crate::hash::offsets;
 use crate::kernel::{self, Compute, Table};
 use crate::lane::Lane;
 
+/// The constructors' lacunarity: 2π/3 rounded to binary32 (`0x40060A92`, 2.0943952), the
+/// default of the noise crate (noise-rs) too.
+///
+/// Not 2: every octave of lattice noise is 0 at the integer points of its own lattice, and
+/// with lacunarity 2 each octave's lattice contains the one before it, so fBm of any number
+/// of octaves was exactly 0 at every integer point (a heightmap at step 1/16 was flat at
+/// every 16th sample of each axis). With 2π/3 the octaves' zeros no longer coincide; only
+/// the origin, where every octave is 0 whatever the lacunarity, stays 0.
+/// [`Fractal::with_lacunarity`]`(2.0)` gives the dyadic sum.
+pub const DEFAULT_LACUNARITY: f32 = 2.094_395_2;
+
 /// Most octaves a [`Fractal`] sums; more are treated as this many.
 pub const MAX_OCTAVES: u32 = 32;
 
@@ -99,36 +110,36 @@ impl Default for Fractal {
 }
 
 impl Fractal {
-    /// A sum of `kind` with `octaves` octaves, lacunarity 2, gain 0.5, the computed hash,
-    /// seed 0.
+    /// A sum of `kind` with `octaves` octaves, lacunarity [`DEFAULT_LACUNARITY`] (2π/3),
+    /// gain 0.5, the computed hash, seed 0.
     #[inline]
     #[must_use]
     pub const fn new(kind: FractalKind, octaves: u32) -> Self {
         Fractal {
             kind,
             octaves,
-            lacunarity: 2.0,
+            lacunarity: DEFAULT_LACUNARITY,
             gain: 0.5,
             hash: HashSource::Compute,
             seed: 0,
         }
     }
 
-    /// fBm with `octaves` octaves, lacunarity 2, gain 0.5.
+    /// fBm with `octaves` octaves, lacunarity [`DEFAULT_LACUNARITY`], gain 0.5.
     #[inline]
     #[must_use]
     pub const fn fbm(octaves: u32) -> Self {
         Fractal::new(FractalKind::Fbm, octaves)
     }
 
-    /// Turbulence with `octaves` octaves, lacunarity 2, gain 0.5.
+    /// Turbulence with `octaves` octaves, lacunarity [`DEFAULT_LACUNARITY`], gain 0.5.
     #[inline]
     #[must_use]
     pub const fn turbulence(octaves: u32) -> Self {
         Fractal::new(FractalKind::Turbulence, octaves)
     }
 
-    /// Ridged noise with `octaves` octaves, lacunarity 2, gain 0.5.
+    /// Ridged noise with `octaves` octaves, lacunarity [`DEFAULT_LACUNARITY`], gain 0.5.
     #[inline]
     #[must_use]
     pub const fn ridged(octaves: u32) -> Self {

@@ -198,7 +198,7 @@ pub use fill::{
     HashSource, LengthMismatch, fill1, fill1_with, fill2, fill2_with, fill3, fill3_with, fill4,
     fill4_with,
 };
-pub use fractal::{Fractal, FractalKind, MAX_OCTAVES};
+pub use fractal::{DEFAULT_LACUNARITY, Fractal, FractalKind, MAX_OCTAVES};
 pub use grid::{
     Grid, GridMismatch, fill_grid1, fill_grid1_with, fill_grid2, fill_grid2_with, fill_grid3,
     fill_grid3_with, fill_grid4, fill_grid4_with,

@@ -17,11 +17,12 @@ pub fn noise(x: f32, y: f32, z: f32) -> f32 {
 }
 
 /// Perlin's turbulence of 3D noise, 4 octaves (lacunarity 2, gain 0.5), normalized to
-/// `[0, 1]`: [`Fractal::turbulence`]`(4)`.
+/// `[0, 1]`: [`Fractal::turbulence`]`(4).with_lacunarity(2.0)`.
 #[inline]
 #[must_use]
 pub fn turbulence(x: f32, y: f32, z: f32) -> f32 {
-    Fractal::turbulence(4).eval3(x, y, z)
+    // Perlin's dyadic octaves, not the constructors' default lacunarity.
+    Fractal::turbulence(4).with_lacunarity(2.0).eval3(x, y, z)
 }
 
 fn mix(a: [f32; 3], b: [f32; 3], t: f32) -> [f32; 3] {

@@ -235,3 +235,50 @@ fn length_errors() {
         .unwrap_err();
     assert_eq!(e.out, 3);
 }
+
+/// With lacunarity 2 every octave is 0 at the integer points, so fBm was flat there (a
+/// heightmap at step 1/16 had a 0 at every 16th sample of each axis). The constructors'
+/// lacunarity (2π/3) must not have that: at integer points away from the origin, fBm of 2
+/// to 8 octaves is nonzero somewhere on every axis line and nonzero at most points. The
+/// dyadic sum, asked for explicitly, still is 0 there (the property the default avoids).
+#[test]
+fn default_fbm_is_not_zero_on_the_lattice() {
+    assert_eq!(Fractal::fbm(4).lacunarity.to_bits(), 0x4006_0A92);
+    assert_eq!(mnoise::DEFAULT_LACUNARITY.to_bits(), 0x4006_0A92);
+    for octaves in 2..=8 {
+        let f = Fractal::fbm(octaves);
+        let dyadic = f.with_lacunarity(2.0);
+        let (mut zeros, mut points) = (0, 0);
+        for dim in 1..=4 {
+            for k in 1..=16i32 {
+                for axis in 0..dim {
+                    let mut p = [0f32; 4];
+                    p[axis] = k as f32;
+                    let p = &p[..dim];
+                    assert_eq!(scalar(&dyadic, dim, p), 0.0, "lacunarity 2 at {p:?}");
+                    let v = scalar(&f, dim, p);
+                    points += 1;
+                    zeros += usize::from(v == 0.0);
+                }
+            }
+        }
+        // Through the grid fill: every 16th sample of a step-1/16 2D grid, which with
+        // lacunarity 2 were all 0.
+        let g = Grid::new([33, 33]).with_step([1.0 / 16.0; 2]);
+        let mut out = vec![0.0; 33 * 33];
+        f.fill_grid2(&g, &mut out).unwrap();
+        let mut dy = vec![0.0; 33 * 33];
+        dyadic.fill_grid2(&g, &mut dy).unwrap();
+        let lattice = [(16, 0), (32, 0), (0, 16), (16, 16), (32, 32), (16, 32)];
+        for (i, j) in lattice {
+            assert_eq!(dy[i + 33 * j], 0.0, "lacunarity 2 grid at ({i}, {j})");
+            assert_ne!(out[i + 33 * j], 0.0, "fbm({octaves}) grid at ({i}, {j})");
+        }
+        assert!(
+            zeros * 10 < points,
+            "fbm({octaves}): {zeros} of {points} integer points are 0"
+        );
+    }
+    // The origin is 0 for any lacunarity: every octave is 0 there.
+    assert_eq!(Fractal::fbm(5).eval2(0.0, 0.0), 0.0);
+}
