@@ -396,7 +396,8 @@ pub fn main() {
         // The `noise` crate's sources (declared before any queue that borrows them).
         let nf_perlin = noise::Perlin::new(0);
         let nf_fbm = noise_fbm(oct as usize);
-        let fr = mnoise::Fractal::fbm(oct);
+        // Lacunarity 2 as for the peers (not the constructors' 2π/3).
+        let fr = mnoise::Fractal::fbm(oct).with_lacunarity(2.0);
         let tag = if oct == 1 { "1 oct" } else { "fBm 3 oct" };
         let lat2 = if oct == 1 { Some(l2) } else { None };
         let lat3 = if oct == 1 { Some(l3) } else { None };
