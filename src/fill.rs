@@ -478,12 +478,14 @@ macro_rules! fill_fns {
         /// for bit, tails included. All slices must have the same length (any length,
         /// including 0), else nothing is written and [`LengthMismatch`] names the lengths.
         // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+        #[allow(clippy::missing_inline_in_public_items)]
         pub fn $fill($($x: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
             fill_noise::<_, 0, false>(stringify!($fill), HashSource::default(), [0; 4], [$($x),+], out, [])
         }
 
         #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
         // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+        #[allow(clippy::missing_inline_in_public_items)]
         pub fn $with(
             hash: HashSource,
             $($x: &[f32],)+

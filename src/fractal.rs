@@ -634,6 +634,7 @@ macro_rules! fractal_methods {
             ///
             /// [`LengthMismatch`] if the slices differ in length; nothing is written then.
             // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
             pub fn $fill(&self, $($xs: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
                 fill_with::<$dim, 0, false>(self, concat!("Fractal::", stringify!($fill)), [$($xs),+], out, [])
             }
@@ -645,6 +646,7 @@ macro_rules! fractal_methods {
             ///
             /// [`LengthMismatch`] unless all slices have one length; nothing is written then.
             // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
             pub fn $fill_d(
                 &self,
                 $($xs: &[f32],)+
@@ -663,6 +665,7 @@ macro_rules! fractal_methods {
             /// [`GridMismatch`] unless `out.len()` is the number of samples; nothing is
             /// written then.
             // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
             pub fn $grid(&self, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
                 fill_grid_with::<$dim>(self, concat!("Fractal::", stringify!($grid)), grid, out)
             }
@@ -676,6 +679,7 @@ macro_rules! fractal_methods {
             /// [`GridMismatch`] unless every output holds one value per sample; nothing is
             /// written then.
             // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
             pub fn $grid_d(
                 &self,
                 grid: &Grid<$dim>,

@@ -643,12 +643,14 @@ macro_rules! grid_fns {
         /// `out.len()` must be the number of samples, else nothing is written and
         /// [`GridMismatch`] says what was expected.
         // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+        #[allow(clippy::missing_inline_in_public_items)]
         pub fn $fill(grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
             fill_grid_noise(stringify!($fill), HashSource::default(), [0; 4], grid, out)
         }
 
         #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
         // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+        #[allow(clippy::missing_inline_in_public_items)]
         pub fn $with(hash: HashSource, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
             fill_grid_noise(stringify!($with), hash, [0; 4], grid, out)
         }

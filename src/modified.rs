@@ -191,6 +191,7 @@ macro_rules! methods {
             ///
             /// [`LengthMismatch`] if the slices differ in length; nothing is written then.
             // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
             pub fn $fill(&self, $($xs: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
                 fill_noise::<_, 0, false>(concat!("ModifiedNoise::", stringify!($fill)),
                     self.fill_hash(), self.off, [$($xs),+], out, [])
@@ -204,6 +205,7 @@ macro_rules! methods {
             ///
             /// [`LengthMismatch`] unless all slices have one length; nothing is written then.
             // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
             pub fn $fill_d(
                 &self,
                 $($xs: &[f32],)+
@@ -222,6 +224,7 @@ macro_rules! methods {
             /// [`GridMismatch`] unless `out.len()` is the number of samples; nothing is
             /// written then.
             // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
             pub fn $grid(&self, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
                 fill_grid_noise(concat!("ModifiedNoise::", stringify!($grid)), self.fill_hash(),
                     self.off, grid, out)
@@ -239,6 +242,7 @@ macro_rules! methods {
             /// [`GridMismatch`] unless every output holds one value per sample; nothing is
             /// written then.
             // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
             pub fn $grid_d(
                 &self,
                 grid: &Grid<$dim>,

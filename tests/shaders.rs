@@ -3,6 +3,9 @@
 //! `src/shaders.rs`: no `Fractal`, only `noise3` and `libm`), bit for bit, on random points
 //! and edge values; and their stated ranges and NaN behaviour.
 
+// The two comparisons of section 8, in order, as the text writes them (not `clamp`).
+#![allow(clippy::manual_clamp)]
+
 use mnoise::{noise3, shaders};
 
 /// Section 9's turbulence: 4 octaves of `|noise3|` at frequencies 1, 2, 4, 8 with
