@@ -5,31 +5,10 @@
 //! of a binary64 evaluation.
 
 mod common;
+use common::props::seeded_d as eval_d;
 use common::*;
 use mnoise::wide::{f32x4, f32x8};
-use mnoise::{Grid, HashSource, Lanes, ModifiedNoise};
-
-/// Value and gradient of dimension `dim` at `p` on any lanes (the gradient padded to 4).
-fn eval_d<L: Lanes>(n: &ModifiedNoise, dim: usize, p: &[L]) -> (L, Vec<L>) {
-    match dim {
-        1 => {
-            let (v, g) = n.noise1_d(p[0]);
-            (v, g.to_vec())
-        }
-        2 => {
-            let (v, g) = n.noise2_d(p[0], p[1]);
-            (v, g.to_vec())
-        }
-        3 => {
-            let (v, g) = n.noise3_d(p[0], p[1], p[2]);
-            (v, g.to_vec())
-        }
-        _ => {
-            let (v, g) = n.noise4_d(p[0], p[1], p[2], p[3]);
-            (v, g.to_vec())
-        }
-    }
-}
+use mnoise::{Grid, HashSource, ModifiedNoise};
 
 /// The free scalar functions.
 fn free_d(dim: usize, p: &[f32]) -> (f32, Vec<f32>) {
@@ -218,24 +197,13 @@ fn derivative_vectors_4d() {
 #[test]
 fn derivatives_against_the_reference() {
     let mut rng = Rng(0xD0D0);
-    let edges = edge_values();
     for dim in 1..=4 {
-        let mut pts: Vec<Point> = (0..400).map(|_| rng.point()).collect();
-        for (i, &e) in edges.iter().enumerate() {
-            let mut p = rng.point();
-            p[i % dim] = e;
-            pts.push(p);
-        }
+        let pts = random_and_edge_points(&mut rng, 400, dim);
         for seed in [0u32, 9, rng.next_u64() as u32] {
             let want: Vec<Out> = pts.iter().map(|p| reference_out(seed, &p[..dim])).collect();
             let n = ModifiedNoise::new(seed);
             for (p, w) in pts.iter().zip(&want) {
-                let v = match dim {
-                    1 => n.noise1(p[0]),
-                    2 => n.noise2(p[0], p[1]),
-                    3 => n.noise3(p[0], p[1], p[2]),
-                    _ => n.noise4(p[0], p[1], p[2], p[3]),
-                };
+                let v = props::seeded(&n, dim, &p[..dim]);
                 assert!(
                     same_bits(v, w[0]),
                     "value of noise{dim}_d is not noise{dim}'s"

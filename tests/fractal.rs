@@ -4,36 +4,10 @@
 //! independent reference).
 
 mod common;
+use common::fractal::{lanes4, lanes8, scalar};
 use common::*;
 use mnoise::wide::{f32x4, f32x8};
 use mnoise::{Fractal, FractalKind, Grid, HashSource};
-
-fn scalar(f: &Fractal, dim: usize, p: &[f32]) -> f32 {
-    match dim {
-        1 => f.eval1(p[0]),
-        2 => f.eval2(p[0], p[1]),
-        3 => f.eval3(p[0], p[1], p[2]),
-        _ => f.eval4(p[0], p[1], p[2], p[3]),
-    }
-}
-
-fn lanes4(f: &Fractal, dim: usize, p: &[f32x4]) -> f32x4 {
-    match dim {
-        1 => f.eval1_x4(p[0]),
-        2 => f.eval2_x4(p[0], p[1]),
-        3 => f.eval3_x4(p[0], p[1], p[2]),
-        _ => f.eval4_x4(p[0], p[1], p[2], p[3]),
-    }
-}
-
-fn lanes8(f: &Fractal, dim: usize, p: &[f32x8]) -> f32x8 {
-    match dim {
-        1 => f.eval1_x8(p[0]),
-        2 => f.eval2_x8(p[0], p[1]),
-        3 => f.eval3_x8(p[0], p[1], p[2]),
-        _ => f.eval4_x8(p[0], p[1], p[2], p[3]),
-    }
-}
 
 fn fractals() -> Vec<Fractal> {
     let mut v = Vec::new();

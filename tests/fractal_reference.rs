@@ -6,6 +6,7 @@
 //! every path: scalar, 4 and 8 lanes, batch, grid, and the derivative paths.
 
 mod common;
+use common::fractal::{eval_d, lanes4 as x4, lanes8 as x8, scalar as value};
 use common::*;
 use mnoise::wide::{f32x4, f32x8};
 use mnoise::{Fractal, FractalKind, Grid, HashSource};
@@ -84,54 +85,6 @@ fn reference_fractal(f: &Fractal, p: &[f32]) -> (f32, Vec<f32>) {
         r = lo;
     }
     (r, grad.iter().map(|g| g * norm).collect())
-}
-
-fn value(f: &Fractal, dim: usize, p: &[f32]) -> f32 {
-    match dim {
-        1 => f.eval1(p[0]),
-        2 => f.eval2(p[0], p[1]),
-        3 => f.eval3(p[0], p[1], p[2]),
-        _ => f.eval4(p[0], p[1], p[2], p[3]),
-    }
-}
-
-fn x4(f: &Fractal, dim: usize, p: &[f32x4]) -> f32x4 {
-    match dim {
-        1 => f.eval1_x4(p[0]),
-        2 => f.eval2_x4(p[0], p[1]),
-        3 => f.eval3_x4(p[0], p[1], p[2]),
-        _ => f.eval4_x4(p[0], p[1], p[2], p[3]),
-    }
-}
-
-fn x8(f: &Fractal, dim: usize, p: &[f32x8]) -> f32x8 {
-    match dim {
-        1 => f.eval1_x8(p[0]),
-        2 => f.eval2_x8(p[0], p[1]),
-        3 => f.eval3_x8(p[0], p[1], p[2]),
-        _ => f.eval4_x8(p[0], p[1], p[2], p[3]),
-    }
-}
-
-fn eval_d<L: mnoise::Lanes>(f: &Fractal, dim: usize, p: &[L]) -> (L, Vec<L>) {
-    match dim {
-        1 => {
-            let (v, g) = f.eval1_d(p[0]);
-            (v, g.to_vec())
-        }
-        2 => {
-            let (v, g) = f.eval2_d(p[0], p[1]);
-            (v, g.to_vec())
-        }
-        3 => {
-            let (v, g) = f.eval3_d(p[0], p[1], p[2]);
-            (v, g.to_vec())
-        }
-        _ => {
-            let (v, g) = f.eval4_d(p[0], p[1], p[2], p[3]);
-            (v, g.to_vec())
-        }
-    }
 }
 
 /// The batch fills, values and with derivatives.

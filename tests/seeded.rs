@@ -135,14 +135,8 @@ fn seeded_vectors_4d() {
 #[test]
 fn seeds_against_the_reference() {
     let mut rng = Rng(0x5EED);
-    let edges = edge_values();
     for dim in 1..=4 {
-        let mut pts: Vec<Point> = (0..300).map(|_| rng.point()).collect();
-        for (i, &e) in edges.iter().enumerate() {
-            let mut p = rng.point();
-            p[i % dim] = e;
-            pts.push(p);
-        }
+        let pts = random_and_edge_points(&mut rng, 300, dim);
         for seed in [0, 1, 2, 61, 0x5eed, rng.next_u64() as u32, u32::MAX] {
             let want: Vec<f32> = pts
                 .iter()
