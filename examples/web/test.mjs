@@ -29,33 +29,27 @@ const server = createServer(async (req, res) => {
 await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
 const url = `http://127.0.0.1:${server.address().port}/`;
 
-// The conformance vectors: per dimension, [input bits..., expected bits or null for NaN].
-const cases = [];
-for (const dim of [1, 2, 3, 4]) {
-  const text = await readFile(join(here, '..', '..', 'tests', 'data', `noise${dim}.txt`), 'utf8');
-  for (const line of text.split('\n')) {
-    if (!line.trim() || line.startsWith('#')) continue;
-    const f = line.trim().split(/\s+/);
-    const input = f.slice(0, dim).map((h) => parseInt(h, 16) >>> 0);
-    const want = f[dim] === 'nan' ? null : parseInt(f[dim], 16) >>> 0;
-    cases.push({ dim, input, want });
+// A data file's cases, per dimension: { dim, input: [bits...], want: [bits or null for NaN]
+// (outs(dim) of them) }.
+async function readCases(name, outs) {
+  const cases = [];
+  for (const dim of [1, 2, 3, 4]) {
+    const text = await readFile(join(here, '..', '..', 'tests', 'data', `${name}${dim}.txt`), 'utf8');
+    for (const line of text.split('\n')) {
+      if (!line.trim() || line.startsWith('#')) continue;
+      const f = line.trim().split(/\s+/);
+      const input = f.slice(0, dim).map((h) => parseInt(h, 16) >>> 0);
+      const want = f.slice(dim, dim + outs(dim)).map((h) => (h === 'nan' ? null : parseInt(h, 16) >>> 0));
+      if (want.length !== outs(dim)) throw new Error(`short line in ${name}${dim}.txt: ${line}`);
+      cases.push({ dim, input, want });
+    }
   }
+  return cases;
 }
+// The conformance vectors (one value each) and the derivative vectors (value and gradient).
+const cases = (await readCases('noise', () => 1)).map((c) => ({ ...c, want: c.want[0] }));
+const dcases = await readCases('dnoise', (dim) => dim + 1);
 
-// The derivative vectors: [input bits..., then the value's and the dim components' bits
-// (null for NaN)].
-const dcases = [];
-for (const dim of [1, 2, 3, 4]) {
-  const text = await readFile(join(here, '..', '..', 'tests', 'data', `dnoise${dim}.txt`), 'utf8');
-  for (const line of text.split('\n')) {
-    if (!line.trim() || line.startsWith('#')) continue;
-    const f = line.trim().split(/\s+/);
-    const input = f.slice(0, dim).map((h) => parseInt(h, 16) >>> 0);
-    const want = f.slice(dim, 2 * dim + 1).map((h) => (h === 'nan' ? null : parseInt(h, 16) >>> 0));
-    if (want.length !== dim + 1) throw new Error(`short line in dnoise${dim}.txt: ${line}`);
-    dcases.push({ dim, input, want });
-  }
-}
 if (cases.length === 0 || dcases.length === 0) throw new Error('no conformance vectors read');
 
 const browser = await chromium.launch({

@@ -187,6 +187,29 @@ fn hex(s: &str) -> u32 {
     u32::from_str_radix(s, 16).unwrap_or_else(|_| panic!("bad hex {s}"))
 }
 
+/// The cases of a data file of dimension `dim` with `outs` expected results per line: the
+/// point (unused coordinates 0) and the results (`nan` as NaN; unused entries 0).
+fn cases(text: &str, dim: usize, outs: usize) -> impl Iterator<Item = ([f32; 4], [f32; 5])> + '_ {
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(move |line| {
+            let mut fields = line.split_whitespace();
+            let mut p = [0f32; 4];
+            for c in p.iter_mut().take(dim) {
+                *c = f32::from_bits(hex(fields.next().unwrap_or("0")));
+            }
+            let mut want = [0f32; 5];
+            for o in want.iter_mut().take(outs) {
+                *o = match fields.next() {
+                    Some("nan") => f32::NAN,
+                    Some(b) => f32::from_bits(hex(b)),
+                    None => panic!("short line: {line}"),
+                };
+            }
+            (p, want)
+        })
+}
+
 #[entry]
 fn main() -> ! {
     // 1. An LED strip: 60 pixels, brightness 0..=255, three frames of drifting noise.
@@ -210,20 +233,7 @@ fn main() -> ! {
         let mut block = [[0f32; 4]; 16];
         let mut expect = [0f32; 16];
         let mut n = 0;
-        for line in text
-            .lines()
-            .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-        {
-            let mut fields = line.split_whitespace();
-            let mut p = [0f32; 4];
-            for c in p.iter_mut().take(dim) {
-                *c = f32::from_bits(hex(fields.next().unwrap_or("0")));
-            }
-            let want = match fields.next() {
-                Some("nan") => f32::NAN,
-                Some(b) => f32::from_bits(hex(b)),
-                None => panic!("short line: {line}"),
-            };
+        for (p, [want, ..]) in cases(text, dim, 1) {
             if let Err(path) = check(dim, p, want) {
                 hprintln!("MISMATCH noise{} {:?} on {}", dim, &p[..dim], path);
                 debug::exit(debug::EXIT_FAILURE);
@@ -248,23 +258,7 @@ fn main() -> ! {
     let mut checked_d = 0u32;
     for (d, text) in DDATA.iter().enumerate() {
         let dim = d + 1;
-        for line in text
-            .lines()
-            .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-        {
-            let mut fields = line.split_whitespace();
-            let mut p = [0f32; 4];
-            for c in p.iter_mut().take(dim) {
-                *c = f32::from_bits(hex(fields.next().unwrap_or("0")));
-            }
-            let mut want = [0f32; 5];
-            for o in want.iter_mut().take(dim + 1) {
-                *o = match fields.next() {
-                    Some("nan") => f32::NAN,
-                    Some(b) => f32::from_bits(hex(b)),
-                    None => panic!("short line: {line}"),
-                };
-            }
+        for (p, want) in cases(text, dim, dim + 1) {
             if let Err(path) = check_d(dim, p, want) {
                 hprintln!("MISMATCH noise{}_d {:?} on {}", dim, &p[..dim], path);
                 debug::exit(debug::EXIT_FAILURE);
