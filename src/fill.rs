@@ -3,7 +3,7 @@
 //! The public fills (here, in `grid`, `modified` and `fractal`) are deliberately not
 //! `#[inline]`: each one pulls in every lane width, hash source and dispatch target, and an
 //! `#[inline]` function is compiled again in every crate that calls it. With them inline,
-//! one release build of the tests took 26 minutes; a call per fill costs nothing next to
+//! `cargo build --release --tests` from a clean target took 26 minutes on 2 cores; a call per fill costs nothing next to
 //! the fill.
 
 use core::fmt;

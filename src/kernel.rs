@@ -9,7 +9,8 @@
 //! builds (so that each fill is one loop on its lanes, inside its `#[target_feature]`
 //! entry where there is one) and only `#[inline]` with `debug_assertions`. Unoptimized,
 //! everything forced inline gives every temporary of every inlined variant its own stack
-//! slot: the debug build of the AVX2 derivative fill had a 2.1 MB frame and overflowed a
+//! slot: in the debug build, the AVX2 derivative fill reserved 2.1 MB of stack (its
+//! `sub $N, %rsp` in `objdump -d` of the test binary), and `cargo test` overflowed a
 //! test thread's 2 MiB stack. The lane types' own methods stay `#[inline(always)]`.
 
 use crate::hash::{CELLS, PERIOD, ROW};
