@@ -1,5 +1,7 @@
-//! Run-time dispatch of the fills to AVX2, for x86-64 builds compiled without it (the
-//! default `x86_64-unknown-linux-gnu` target is SSE2 only).
+//! AVX2 lanes for the run-time dispatch of x86-64 builds compiled without AVX2 (the
+//! default `x86_64-unknown-linux-gnu` target is SSE2 only): the lane type, the CPU
+//! detection, and the one `#[target_feature(enable = "avx2")]` entry point that runs any
+//! fill ([`Job`]) on them. The dispatch layer (`dispatch.rs`) decides when.
 //!
 //! `wide` chooses its backend when it is compiled, so a default build's `wide` types are
 //! SSE2 code even inside an AVX2 function. This module has its own 8-lane type, [`F8`],
@@ -7,19 +9,16 @@
 //! operations `wide`'s AVX2 backend uses (`vroundps` floor, ordered compares with
 //! `vblendvps`, `vcvttps2dq`, plain `+ - *`, integer shifts and bit operations), so its bits
 //! are those of every other path, and the tests check them on every machine that has AVX2.
-//! The generic fills run on it inside `#[target_feature(enable = "avx2")]` entry functions,
-//! which are called only after the CPU and the operating system were found to support AVX2.
 //!
 //! # Safety
 //!
 //! The intrinsics are `unsafe` to call where AVX2 is not known to be present. The
 //! invariant that makes every `unsafe` block here sound: a value of type [`F8`] or [`B8`]
-//! exists only while code runs inside one of the `#[target_feature(enable = "avx2")]`
-//! functions below. The types are private to this module; outside it they are named only
-//! as the associated types of `Dim<N>`'s lane traits, whose only users are these entry
-//! functions. The entry functions are private and called only from the `try_*` functions,
-//! after [`available`] returned `true`. Loads and stores go through `first_chunk`, so they
-//! stay in bounds.
+//! exists only while code runs inside [`entry`], the `#[target_feature(enable = "avx2")]`
+//! function below. The types are private to this module; outside it they are named only
+//! as the lanes of the [`Avx2`] instruction set, and a [`Job`] on those lanes runs only
+//! through [`try_run`], which calls [`entry`] after [`available`] returned `true`. Loads
+//! and stores go through `first_chunk`, so they stay in bounds.
 
 #![allow(unsafe_code)]
 
@@ -34,10 +33,7 @@ use core::arch::x86_64::{
 use core::ops::{Add, Div, Mul, Sub};
 use core::sync::atomic::{AtomicU8, Ordering};
 
-use crate::fill::{Dim, HashSource, NoiseFields, NoiseFieldsFor};
-use crate::fractal::{Fractal, FractalFields, FractalFieldsFor};
-use crate::grid::{Grid, GridScratch};
-use crate::lane::{Lane, Pair, SIGN};
+use crate::lane::{Isa, Job, Lane, Pair, SIGN};
 
 /// 8 `f32` lanes in one AVX register.
 #[derive(Clone, Copy)]
@@ -193,47 +189,21 @@ impl Lane for F8 {
     }
 }
 
-/// The batch lanes on the AVX2 path, as on a `-C target-cpu=x86-64-v3` build: four
-/// vectors side by side in 1D and 2D, two in 3D and 4D (see `fill::BatchLanes`).
-pub(crate) trait Avx2Lanes {
-    /// The lanes of the value fills.
-    type L: Lane;
-    /// The lanes of the fills with a gradient (see `fill::BatchLanes`).
-    type D: Lane;
-}
+/// The AVX2 instruction set: its lanes are those of a `-C target-cpu=x86-64-v3` build
+/// (four vectors side by side in 1D and 2D, two in 3D and 4D, one for the 4D fills with a
+/// gradient and for the grids; see the native choice in `dispatch.rs`).
+pub(crate) enum Avx2 {}
 
-/// The AVX2 lanes of a fill without (`false`) or with (`true`) a gradient.
-pub(crate) trait Avx2Pick<const D: bool> {
-    type L: Lane;
-}
-impl<const N: usize> Avx2Pick<false> for Dim<N>
-where
-    Dim<N>: Avx2Lanes,
-{
-    type L = <Dim<N> as Avx2Lanes>::L;
-}
-impl<const N: usize> Avx2Pick<true> for Dim<N>
-where
-    Dim<N>: Avx2Lanes,
-{
-    type L = <Dim<N> as Avx2Lanes>::D;
-}
-
-impl Avx2Lanes for Dim<1> {
-    type L = Pair<Pair<F8>>;
-    type D = Pair<Pair<F8>>;
-}
-impl Avx2Lanes for Dim<2> {
-    type L = Pair<Pair<F8>>;
-    type D = Pair<Pair<F8>>;
-}
-impl Avx2Lanes for Dim<3> {
-    type L = Pair<F8>;
-    type D = Pair<F8>;
-}
-impl Avx2Lanes for Dim<4> {
-    type L = Pair<F8>;
-    type D = F8;
+impl Isa for Avx2 {
+    type V1 = Pair<Pair<F8>>;
+    type V2 = Pair<Pair<F8>>;
+    type V3 = Pair<F8>;
+    type V4 = Pair<F8>;
+    type D1 = Pair<Pair<F8>>;
+    type D2 = Pair<Pair<F8>>;
+    type D3 = Pair<F8>;
+    type D4 = F8;
+    type Grid = F8;
 }
 
 /// 0: not checked yet, 1: no AVX2, 2: AVX2.
@@ -282,91 +252,21 @@ unsafe fn xcr0() -> u64 {
     unsafe { core::arch::x86_64::_xgetbv(0) }
 }
 
-/// Runs `$body` in an AVX2 function if AVX2 is available; `true` if it ran. The body names
-/// its lanes through the bounds (`<Dim<N> as Avx2Lanes>::L`).
-macro_rules! on_avx2 {
-    ($(#[$m:meta])* fn $try:ident / $entry:ident <$(const $g:ident: $gt:ty),*> ($($arg:ident: $t:ty),*)
-     where [$($w:tt)*] => $body:expr) => {
-        $(#[$m])*
-        #[inline]
-        pub(crate) fn $try<$(const $g: $gt),*>($($arg: $t),*) -> bool
-        where
-            $($w)*
-        {
-            if !available() {
-                return false;
-            }
-            // SAFETY: `available()` found AVX2 on this CPU and operating system.
-            unsafe { $entry::<$($g),*>($($arg),*) };
-            true
-        }
-
-        #[target_feature(enable = "avx2")]
-        fn $entry<$(const $g: $gt),*>($($arg: $t),*)
-        where
-            $($w)*
-        {
-            $body
-        }
-    };
+/// Runs `job` on AVX2 if this CPU and operating system have it; gives it back if not.
+#[inline]
+pub(crate) fn try_run<J: Job<Avx2>>(job: J) -> Option<J> {
+    if !available() {
+        return Some(job);
+    }
+    // SAFETY: `available()` found AVX2 on this CPU and operating system.
+    unsafe { entry(job) };
+    None
 }
 
-on_avx2! {
-    /// The batch fill of `noise` (with `D`, and its gradient) on AVX2.
-    fn try_noise_points / noise_points_avx2<const N: usize, const G: usize, const D: bool>(
-        hash: HashSource, off: [u32; 4], inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G])
-        where [Dim<N>: Avx2Pick<D>, NoiseFields<D>: NoiseFieldsFor<N, G>]
-    => crate::fill::noise_points::<<Dim<N> as Avx2Pick<D>>::L, N, G, D>(hash, off, inputs, out, grads)
-}
-
-on_avx2! {
-    /// The batch fill of a fractal (with `D`, and its gradient) on AVX2.
-    fn try_fractal_points / fractal_points_avx2<const N: usize, const G: usize, const D: bool>(
-        f: &Fractal, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G])
-        where [Dim<N>: Avx2Pick<D>, FractalFields<D>: FractalFieldsFor<N, G>]
-    => crate::fractal::fractal_points::<<Dim<N> as Avx2Pick<D>>::L, N, G, D>(f, inputs, out, grads)
-}
-
-on_avx2! {
-    /// The grid fill of a fractal with its gradient on AVX2 (the batch lanes, row by row).
-    fn try_fractal_grid_d / fractal_grid_d_avx2<const N: usize>(
-        f: &Fractal, grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N])
-        where [Dim<N>: Avx2Lanes, FractalFields<true>: FractalFieldsFor<N, N>]
-    => crate::fractal::fractal_grid_d::<<Dim<N> as Avx2Lanes>::D, N>(f, grid, out, grads)
-}
-
-/// The grid lanes on the AVX2 path: one `F8`, as on an x86-64-v3 build.
-pub(crate) trait Avx2Grid: GridScratch {
-    type L: Lane;
-}
-
-impl<const N: usize> Avx2Grid for Dim<N>
-where
-    Dim<N>: GridScratch,
-{
-    type L = F8;
-}
-
-on_avx2! {
-    /// The grid fill of `noise` on AVX2.
-    fn try_noise_grid / noise_grid_avx2<const N: usize>(hash: HashSource, off: [u32; 4], grid: &Grid<N>, out: &mut [f32])
-        where [Dim<N>: Avx2Grid]
-    => crate::grid::noise_grid::<<Dim<N> as Avx2Grid>::L, N>(hash, off, grid, out)
-}
-
-on_avx2! {
-    /// The grid fill with derivatives on AVX2 (the batch lanes, row by row).
-    fn try_noise_grid_d / noise_grid_d_avx2<const N: usize>(
-        hash: HashSource, off: [u32; 4], grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N])
-        where [Dim<N>: Avx2Lanes, NoiseFields<true>: NoiseFieldsFor<N, N>]
-    => crate::grid::noise_grid_d::<<Dim<N> as Avx2Lanes>::D, N>(hash, off, grid, out, grads)
-}
-
-on_avx2! {
-    /// The grid fill of a fractal on AVX2.
-    fn try_fractal_grid / fractal_grid_avx2<const N: usize>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
-        where [Dim<N>: Avx2Grid, FractalFields<false>: FractalFieldsFor<N, 0>]
-    => crate::fractal::fractal_grid::<<Dim<N> as Avx2Grid>::L, N>(f, grid, out)
+/// The one AVX2 entry point: the job's generic code, inlined here, compiled for AVX2.
+#[target_feature(enable = "avx2")]
+fn entry<J: Job<Avx2>>(job: J) {
+    job.run();
 }
 
 #[cfg(test)]

@@ -1,133 +1,11 @@
-//! Batch fills over structure-of-arrays slices, on the widest lanes the build has.
-//!
-//! The public fills (here, in `grid`, `modified` and `fractal`) are deliberately not
-//! `#[inline]`: each one pulls in every lane width, hash source and dispatch target, and an
-//! `#[inline]` function is compiled again in every crate that calls it. With them inline,
-//! `cargo build --release --tests` from a clean target took 26 minutes on 2 cores; a call per fill costs nothing next to
-//! the fill.
+//! Batch fills over structure-of-arrays slices, written once for any lanes: the hash
+//! source, the error type, and the [`Points`] the noise and the fractals are filled with.
+//! The dispatch layer (`dispatch.rs`) picks the lanes; the public fills are in `entry.rs`.
 
 use core::fmt;
 
 use crate::kernel::{self, Compute, Table};
-use crate::lane::{Lane, MAX_LANES};
-
-/// The native lanes of the build: `f32x16` where the target has 512-bit vectors
-/// (AVX-512F), `f32x8` where it has 256-bit vectors (AVX), else `f32x4`. The grid fills
-/// use them as they are.
-#[cfg(target_feature = "avx512f")]
-pub(crate) type Widest = wide::f32x16;
-#[cfg(all(target_feature = "avx", not(target_feature = "avx512f")))]
-pub(crate) type Widest = wide::f32x8;
-#[cfg(not(target_feature = "avx"))]
-pub(crate) type Widest = wide::f32x4;
-
-/// A dimension, to pick the batch lanes of dimension `N` by type.
-pub(crate) struct Dim<const N: usize>;
-
-/// The lanes the batch fills of a dimension use: `Widest` vectors side by side
-/// ([`Pair`]), so that the hash chains of independent vectors overlap. On one vector the
-/// kernel is latency-bound on x86. (The widths were chosen by timing one, two and four
-/// vectors with the peer comparison, x86-64-v3, edited by hand; no committed command
-/// reproduces that comparison, so its figures are not kept here.)
-/// Targets without x86 vectors keep one vector (their lanes are arrays, or unmeasured).
-#[cfg(not(all(
-    feature = "runtime-dispatch",
-    target_arch = "x86_64",
-    not(target_feature = "avx2")
-)))]
-pub(crate) trait BatchLanes {
-    /// The lanes of the value fills.
-    type L: Lane;
-    /// The lanes of the fills with a gradient (more live state per lane).
-    type D: Lane;
-}
-/// (With run-time dispatch, every dimension also has its AVX2 lanes.)
-#[cfg(all(
-    feature = "runtime-dispatch",
-    target_arch = "x86_64",
-    not(target_feature = "avx2")
-))]
-pub(crate) trait BatchLanes: crate::avx2::Avx2Lanes {
-    /// The lanes of the value fills.
-    type L: Lane;
-    /// The lanes of the fills with a gradient (more live state per lane).
-    type D: Lane;
-}
-
-/// The batch lanes of a fill without (`false`) or with (`true`) a gradient.
-#[cfg(not(all(
-    feature = "runtime-dispatch",
-    target_arch = "x86_64",
-    not(target_feature = "avx2")
-)))]
-pub(crate) trait PickLanes<const D: bool> {
-    type L: Lane;
-}
-/// (With run-time dispatch, also on AVX2.)
-#[cfg(all(
-    feature = "runtime-dispatch",
-    target_arch = "x86_64",
-    not(target_feature = "avx2")
-))]
-pub(crate) trait PickLanes<const D: bool>: crate::avx2::Avx2Pick<D> {
-    type L: Lane;
-}
-impl<const N: usize> PickLanes<false> for Dim<N>
-where
-    Dim<N>: BatchLanes,
-{
-    type L = <Dim<N> as BatchLanes>::L;
-}
-impl<const N: usize> PickLanes<true> for Dim<N>
-where
-    Dim<N>: BatchLanes,
-{
-    type L = <Dim<N> as BatchLanes>::D;
-}
-
-#[cfg(any(target_arch = "x86_64", target_arch = "x86"))]
-mod batch_lanes {
-    use super::{BatchLanes, Dim, Widest};
-    use crate::lane::Pair;
-
-    /// 1D and 2D: four vectors with AVX (two with SSE2 or AVX-512).
-    #[cfg(all(target_feature = "avx", not(target_feature = "avx512f")))]
-    type Low = Pair<Pair<Widest>>;
-    #[cfg(not(all(target_feature = "avx", not(target_feature = "avx512f"))))]
-    type Low = Pair<Widest>;
-    /// 3D: four vectors with SSE2 (two with AVX or AVX-512).
-    #[cfg(not(target_feature = "avx"))]
-    type Three = Pair<Pair<Widest>>;
-    #[cfg(target_feature = "avx")]
-    type Three = Pair<Widest>;
-
-    impl BatchLanes for Dim<1> {
-        type L = Low;
-        type D = Low;
-    }
-    impl BatchLanes for Dim<2> {
-        type L = Low;
-        type D = Low;
-    }
-    impl BatchLanes for Dim<3> {
-        type L = Three;
-        type D = Three;
-    }
-    /// 4D (not measured separately): two vectors everywhere.
-    impl BatchLanes for Dim<4> {
-        type L = Pair<Widest>;
-        /// With a gradient, one vector: on two, LLVM keeps the 4D state in memory
-        /// (`fill4_d` on AVX2: 521.8 instructions per sample on two `f32x8`, 211.2 on one;
-        /// `fill4` 99.6 and 103.0; `cargo bench --bench instructions`).
-        type D = Widest;
-    }
-}
-
-#[cfg(not(any(target_arch = "x86_64", target_arch = "x86")))]
-impl<const N: usize> BatchLanes for Dim<N> {
-    type L = Widest;
-    type D = Widest;
-}
+use crate::lane::{Batch, Job, Lane, MAX_LANES};
 
 /// Where the lattice hash comes from. Both give identical bits; only speed differs.
 ///
@@ -179,23 +57,6 @@ impl HashSource {
     } else {
         HashSource::Table
     };
-}
-
-impl Default for HashSource {
-    /// [`HashSource::DEFAULT`], or `Compute` where the fills run on AVX2 by run-time
-    /// dispatch.
-    #[inline]
-    fn default() -> Self {
-        #[cfg(all(
-            feature = "runtime-dispatch",
-            target_arch = "x86_64",
-            not(target_feature = "avx2")
-        ))]
-        if crate::avx2::available() {
-            return HashSource::Compute;
-        }
-        HashSource::DEFAULT
-    }
 }
 
 impl fmt::Display for LengthMismatch {
@@ -358,60 +219,28 @@ pub(crate) fn fill_points<L: Lane, const N: usize, const G: usize>(
     }
 }
 
-/// `noise` (and with `D` its gradient, `G = N` outputs) of dimension `N` at every point of
-/// the inputs, with the chosen hash source and a seed's lattice offsets.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-pub(crate) fn fill_noise<const N: usize, const G: usize, const D: bool>(
-    function: &'static str,
-    hash: HashSource,
-    off: [u32; 4],
-    inputs: [&[f32]; N],
-    out: &mut [f32],
-    mut grads: [&mut [f32]; G],
-) -> Result<(), LengthMismatch>
-where
-    Dim<N>: BatchLanes + PickLanes<D>,
-    NoiseFields<D>: NoiseFieldsFor<N, G>,
-{
-    check_lengths(function, inputs, out.len(), lens(&grads))?;
-    #[cfg(all(
-        feature = "runtime-dispatch",
-        target_arch = "x86_64",
-        not(target_feature = "avx2")
-    ))]
-    if crate::avx2::try_noise_points::<N, G, D>(hash, off, inputs, out, &mut grads) {
-        return Ok(());
-    }
-    noise_points::<<Dim<N> as PickLanes<D>>::L, N, G, D>(hash, off, inputs, out, &mut grads);
-    Ok(())
+/// What a batch fill evaluates, written once for any lanes: `run` fills `out` (and the `G`
+/// gradient outputs) at the points of `inputs` on lanes `L`. The noise ([`NoisePoints`])
+/// and the fractals implement it. Lengths must have been checked.
+pub(crate) trait Points<const N: usize, const G: usize> {
+    fn run<L: Lane>(&self, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G]);
 }
 
-/// The four `NoiseField`s of a value (`D` false, no extra outputs) or derivative (`D` true,
-/// `N` gradient outputs) fill, as one bound.
-pub(crate) struct NoiseFields<const D: bool>;
-
-/// `NoiseField<S, SEEDED, D>` is a `PointField<L, N, G>` for every hash source, seeding
-/// and lanes.
-pub(crate) trait NoiseFieldsFor<const N: usize, const G: usize> {
-    /// Runs `fill_points` with the field of `hash` and `off`.
-    fn run<L: Lane>(
-        hash: HashSource,
-        off: [u32; 4],
-        inputs: [&[f32]; N],
-        out: &mut [f32],
-        grads: &mut [&mut [f32]; G],
-    );
+/// The noise with a hash source and a seed's lattice offsets, as values (`D` false, no
+/// extra outputs) or with its gradient (`D` true, `N` gradient outputs).
+#[derive(Clone, Copy)]
+pub(crate) struct NoisePoints<const D: bool> {
+    pub(crate) hash: HashSource,
+    pub(crate) off: [u32; 4],
 }
 
-macro_rules! noise_fields {
+macro_rules! noise_points {
     ($d:literal, $g:tt) => {
-        impl<const N: usize> NoiseFieldsFor<N, $g> for NoiseFields<$d> {
+        impl<const N: usize> Points<N, $g> for NoisePoints<$d> {
             #[cfg_attr(not(debug_assertions), inline(always))]
             #[cfg_attr(debug_assertions, inline)]
             fn run<L: Lane>(
-                hash: HashSource,
-                off: [u32; 4],
+                &self,
                 inputs: [&[f32]; N],
                 out: &mut [f32],
                 grads: &mut [&mut [f32]; $g],
@@ -419,8 +248,9 @@ macro_rules! noise_fields {
                 // (Measured: with the offsets a run-time value in the unseeded fills too,
                 // `fill3` cost 50.1 instead of 47.9 instructions per sample; `cargo bench
                 // --bench instructions`.)
+                let off = self.off;
                 let seeded = kernel::seed_offsets(&off).is_some();
-                match (hash, seeded) {
+                match (self.hash, seeded) {
                     (HashSource::Compute, false) => fill_points::<L, N, _>(
                         inputs,
                         out,
@@ -450,55 +280,25 @@ macro_rules! noise_fields {
         }
     };
 }
-noise_fields!(false, 0);
-noise_fields!(true, N);
+noise_points!(false, 0);
+noise_points!(true, N);
 
-/// The batch fill of `noise` (with `D`, and its gradient) on lanes `L`. Lengths must have
-/// been checked.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-pub(crate) fn noise_points<L: Lane, const N: usize, const G: usize, const D: bool>(
-    hash: HashSource,
-    off: [u32; 4],
-    inputs: [&[f32]; N],
-    out: &mut [f32],
-    grads: &mut [&mut [f32]; G],
-) where
-    NoiseFields<D>: NoiseFieldsFor<N, G>,
+/// A batch fill of `points` over slices whose lengths were checked, on the batch lanes of
+/// the instruction set it runs on.
+pub(crate) struct BatchJob<'a, P, const N: usize, const G: usize> {
+    pub(crate) points: P,
+    pub(crate) inputs: [&'a [f32]; N],
+    pub(crate) out: &'a mut [f32],
+    pub(crate) grads: [&'a mut [f32]; G],
+}
+
+impl<I: Batch<N, G>, P: Points<N, G>, const N: usize, const G: usize> Job<I>
+    for BatchJob<'_, P, N, G>
 {
-    <NoiseFields<D> as NoiseFieldsFor<N, G>>::run::<L>(hash, off, inputs, out, grads);
-}
-
-macro_rules! fill_fns {
-    ($($dim:literal: $fill:ident, $with:ident, [$($x:ident),+];)*) => {$(
-        #[doc = concat!("Fills `out[i]` with ", $dim, "D noise at the `i`-th point of the input \
-            slices, with the default [`HashSource`].")]
-        ///
-        /// Uses the widest lanes the build has; every value equals the scalar reference bit
-        /// for bit, tails included. All slices must have the same length (any length,
-        /// including 0), else nothing is written and [`LengthMismatch`] names the lengths.
-        // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-        #[allow(clippy::missing_inline_in_public_items)]
-        pub fn $fill($($x: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-            fill_noise::<_, 0, false>(stringify!($fill), HashSource::default(), [0; 4], [$($x),+], out, [])
-        }
-
-        #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
-        // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-        #[allow(clippy::missing_inline_in_public_items)]
-        pub fn $with(
-            hash: HashSource,
-            $($x: &[f32],)+
-            out: &mut [f32],
-        ) -> Result<(), LengthMismatch> {
-            fill_noise::<_, 0, false>(stringify!($with), hash, [0; 4], [$($x),+], out, [])
-        }
-    )*};
-}
-
-fill_fns! {
-    1: fill1, fill1_with, [xs];
-    2: fill2, fill2_with, [xs, ys];
-    3: fill3, fill3_with, [xs, ys, zs];
-    4: fill4, fill4_with, [xs, ys, zs, ws];
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn run(mut self) {
+        self.points
+            .run::<<I as Batch<N, G>>::L>(self.inputs, self.out, &mut self.grads);
+    }
 }

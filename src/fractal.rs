@@ -1,13 +1,10 @@
 //! Fractal sums of octaves: fBm, turbulence and ridged noise, on every path.
 
-use crate::fill::{
-    BatchLanes, Dim, HashSource, LengthMismatch, PickLanes, PointField, Widest, check_lengths,
-    fill_points, lens,
-};
-use crate::grid::{ChunkFill, Emit, Grid, GridMismatch, GridScratch, grid_chunks, grid_engine};
+use crate::fill::{HashSource, PointField, Points, fill_points};
+use crate::grid::{Emit, Grid, GridFill, GridScratch, grid_chunks, grid_engine};
 use crate::hash::offsets;
 use crate::kernel::{self, Compute, Table};
-use crate::lane::Lane;
+use crate::lane::{Dim, Lane};
 
 /// The constructors' lacunarity: 2π/3 rounded to binary32 (`0x40060A92`, 2.0943952), the
 /// default of the noise crate (noise-rs) too.
@@ -379,52 +376,23 @@ fn eval_with<L: Lane, const N: usize, const D: bool>(f: &Fractal, p: [L; N]) -> 
     }
 }
 
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn fill_with<const N: usize, const G: usize, const D: bool>(
-    f: &Fractal,
-    function: &'static str,
-    inputs: [&[f32]; N],
-    out: &mut [f32],
-    mut grads: [&mut [f32]; G],
-) -> Result<(), LengthMismatch>
-where
-    Dim<N>: BatchLanes + PickLanes<D>,
-    FractalFields<D>: FractalFieldsFor<N, G>,
-{
-    check_lengths(function, inputs, out.len(), lens(&grads))?;
-    #[cfg(all(
-        feature = "runtime-dispatch",
-        target_arch = "x86_64",
-        not(target_feature = "avx2")
-    ))]
-    if crate::avx2::try_fractal_points::<N, G, D>(f, inputs, out, &mut grads) {
-        return Ok(());
-    }
-    fractal_points::<<Dim<N> as PickLanes<D>>::L, N, G, D>(f, inputs, out, &mut grads);
-    Ok(())
-}
+/// A fractal as values (`D` false, no extra outputs) or with its gradient (`D` true, `N`
+/// gradient outputs), for the batch and grid fills.
+#[derive(Clone, Copy)]
+pub(crate) struct FractalPoints<'a, const D: bool>(pub(crate) &'a Fractal);
 
-/// The value (`D` false, no extra outputs) or derivative (`D` true, `N` gradient outputs)
-/// fields of a fractal, as one bound.
-pub(crate) struct FractalFields<const D: bool>;
-
-/// Runs `fill_points` with the fractal field of each hash source.
-pub(crate) trait FractalFieldsFor<const N: usize, const G: usize> {
-    fn run<L: Lane>(f: &Fractal, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G]);
-}
-
-macro_rules! fractal_fields {
+macro_rules! fractal_points {
     ($d:literal, $g:tt) => {
-        impl<const N: usize> FractalFieldsFor<N, $g> for FractalFields<$d> {
+        impl<const N: usize> Points<N, $g> for FractalPoints<'_, $d> {
             #[cfg_attr(not(debug_assertions), inline(always))]
             #[cfg_attr(debug_assertions, inline)]
             fn run<L: Lane>(
-                f: &Fractal,
+                &self,
                 inputs: [&[f32]; N],
                 out: &mut [f32],
                 grads: &mut [&mut [f32]; $g],
             ) {
+                let f = self.0;
                 // The normalization once per call, not once per vector.
                 let scale = f.scale(N);
                 match f.hash {
@@ -445,128 +413,32 @@ macro_rules! fractal_fields {
         }
     };
 }
-fractal_fields!(false, 0);
-fractal_fields!(true, N);
+fractal_points!(false, 0);
+fractal_points!(true, N);
 
-/// The batch fill of a fractal (with `D`, and its gradient) on lanes `L`. Lengths must
-/// have been checked.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-pub(crate) fn fractal_points<L: Lane, const N: usize, const G: usize, const D: bool>(
-    f: &Fractal,
-    inputs: [&[f32]; N],
-    out: &mut [f32],
-    grads: &mut [&mut [f32]; G],
-) where
-    FractalFields<D>: FractalFieldsFor<N, G>,
-{
-    <FractalFields<D> as FractalFieldsFor<N, G>>::run::<L>(f, inputs, out, grads);
-}
-
-/// A fractal's batch fill on one chunk of a grid row.
-struct FractalChunk<'a, L, const D: bool> {
-    f: &'a Fractal,
-    lanes: core::marker::PhantomData<L>,
-}
-
-impl<L: Lane, const N: usize, const G: usize, const D: bool> ChunkFill<N, G>
-    for FractalChunk<'_, L, D>
-where
-    FractalFields<D>: FractalFieldsFor<N, G>,
-{
-    #[cfg_attr(not(debug_assertions), inline(always))]
-    #[cfg_attr(debug_assertions, inline)]
-    fn fill(&self, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G]) {
-        fractal_points::<L, N, G, D>(self.f, inputs, out, grads);
-    }
-}
-
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn fill_grid_with<const N: usize>(
-    f: &Fractal,
-    function: &'static str,
-    grid: &Grid<N>,
-    out: &mut [f32],
-) -> Result<(), GridMismatch>
+impl<const N: usize> GridFill<N> for FractalPoints<'_, false>
 where
     Dim<N>: GridScratch,
 {
-    grid.check(function, out.len())?;
-    #[cfg(all(
-        feature = "runtime-dispatch",
-        target_arch = "x86_64",
-        not(target_feature = "avx2")
-    ))]
-    if crate::avx2::try_fractal_grid(f, grid, out) {
-        return Ok(());
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn run<L: Lane>(&self, grid: &Grid<N>, out: &mut [f32]) {
+        fractal_grid::<L, N>(self.0, grid, out);
     }
-    fractal_grid::<Widest, N>(f, grid, out);
-    Ok(())
-}
-
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn fill_grid_with_d<const N: usize>(
-    f: &Fractal,
-    function: &'static str,
-    grid: &Grid<N>,
-    out: &mut [f32],
-    mut grads: [&mut [f32]; N],
-) -> Result<(), GridMismatch>
-where
-    Dim<N>: BatchLanes,
-    FractalFields<true>: FractalFieldsFor<N, N>,
-{
-    grid.check_all(function, out.len(), lens(&grads))?;
-    #[cfg(all(
-        feature = "runtime-dispatch",
-        target_arch = "x86_64",
-        not(target_feature = "avx2")
-    ))]
-    if crate::avx2::try_fractal_grid_d::<N>(f, grid, out, &mut grads) {
-        return Ok(());
-    }
-    fractal_grid_d::<<Dim<N> as BatchLanes>::D, N>(f, grid, out, &mut grads);
-    Ok(())
-}
-
-/// The grid fill of a fractal with its gradient on lanes `L` (row by row through the batch
-/// fill). Lengths must have been checked.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-pub(crate) fn fractal_grid_d<L: Lane, const N: usize>(
-    f: &Fractal,
-    grid: &Grid<N>,
-    out: &mut [f32],
-    grads: &mut [&mut [f32]; N],
-) where
-    FractalFields<true>: FractalFieldsFor<N, N>,
-{
-    let job = FractalChunk::<L, true> {
-        f,
-        lanes: core::marker::PhantomData,
-    };
-    grid_chunks(grid, out, grads, &job);
 }
 
 /// The grid fill of a fractal on lanes `L`. Lengths must have been checked.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-pub(crate) fn fractal_grid<L: Lane, const N: usize>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
+fn fractal_grid<L: Lane, const N: usize>(f: &Fractal, grid: &Grid<N>, out: &mut [f32])
 where
     Dim<N>: GridScratch,
-    FractalFields<false>: FractalFieldsFor<N, 0>,
 {
     let kind = f.kind;
     if kind == FractalKind::DampedFbm {
         // The damping needs every octave's gradient at the sample: the batch path, row by
         // row (the grid engine computes values only).
-        let job = FractalChunk::<L, false> {
-            f,
-            lanes: core::marker::PhantomData,
-        };
-        grid_chunks(grid, out, &mut [], &job);
+        grid_chunks::<L, N, 0>(grid, out, &mut [], &FractalPoints::<false>(f));
         return;
     }
     let off = offsets(f.seed);
@@ -592,8 +464,7 @@ where
 }
 
 macro_rules! fractal_methods {
-    ($($dim:literal: [$($x:ident $xs:ident),+] $eval:ident $e4:ident $e8:ident $eval_d:ident
-        $fill:ident $fill_d:ident $grid:ident $grid_d:ident;)*) => {
+    ($($dim:literal: [$($x:ident),+] $eval:ident $e4:ident $e8:ident $eval_d:ident;)*) => {
         impl Fractal {$(
             #[doc = concat!("The fractal of ", $dim, "D noise at one point.")]
             #[inline]
@@ -627,74 +498,13 @@ macro_rules! fractal_methods {
                 eval_with::<L, $dim, true>(self, [$($x),+])
             }
 
-            #[doc = concat!("Fills `out[i]` with the fractal at the `i`-th point of the inputs, as [`",
-                "fill", stringify!($dim), "`](crate::fill", stringify!($dim), ") does for noise.")]
-            ///
-            /// # Errors
-            ///
-            /// [`LengthMismatch`] if the slices differ in length; nothing is written then.
-            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-            #[allow(clippy::missing_inline_in_public_items)]
-            pub fn $fill(&self, $($xs: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-                fill_with::<$dim, 0, false>(self, concat!("Fractal::", stringify!($fill)), [$($xs),+], out, [])
-            }
-
-            #[doc = concat!("Fills `out[i]` with the fractal and `grad[k][i]` with its derivative along \
-                axis `k`, at the `i`-th point of the inputs: the bits of [`Fractal::", stringify!($eval_d), "`].")]
-            ///
-            /// # Errors
-            ///
-            /// [`LengthMismatch`] unless all slices have one length; nothing is written then.
-            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-            #[allow(clippy::missing_inline_in_public_items)]
-            pub fn $fill_d(
-                &self,
-                $($xs: &[f32],)+
-                out: &mut [f32],
-                grad: [&mut [f32]; $dim],
-            ) -> Result<(), LengthMismatch> {
-                fill_with::<$dim, $dim, true>(self, concat!("Fractal::", stringify!($fill_d)), [$($xs),+], out, grad)
-            }
-
-            #[doc = concat!("Fills `out` with the fractal at every sample of `grid`, as [`",
-                "fill_grid", stringify!($dim), "`](crate::fill_grid", stringify!($dim), ") does for noise. ",
-                "Octave `o` samples the noise at the grid coordinate times `freq_o`.")]
-            ///
-            /// # Errors
-            ///
-            /// [`GridMismatch`] unless `out.len()` is the number of samples; nothing is
-            /// written then.
-            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-            #[allow(clippy::missing_inline_in_public_items)]
-            pub fn $grid(&self, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
-                fill_grid_with::<$dim>(self, concat!("Fractal::", stringify!($grid)), grid, out)
-            }
-
-            #[doc = concat!("Fills `out` with the fractal and `grad[k]` with its derivative along axis \
-                `k` at every sample of `grid`: the bits of [`Fractal::", stringify!($eval_d),
-                "`] at each sample's coordinate; tiles reproduce the whole grid.")]
-            ///
-            /// # Errors
-            ///
-            /// [`GridMismatch`] unless every output holds one value per sample; nothing is
-            /// written then.
-            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-            #[allow(clippy::missing_inline_in_public_items)]
-            pub fn $grid_d(
-                &self,
-                grid: &Grid<$dim>,
-                out: &mut [f32],
-                grad: [&mut [f32]; $dim],
-            ) -> Result<(), GridMismatch> {
-                fill_grid_with_d::<$dim>(self, concat!("Fractal::", stringify!($grid_d)), grid, out, grad)
-            }
         )*}
     };
 }
 
 fractal_methods! {
-    1: [x xs] eval1 eval1_x4 eval1_x8 eval1_d fill1 fill1_d fill_grid1 fill_grid1_d;
-    2: [x xs, y ys] eval2 eval2_x4 eval2_x8 eval2_d fill2 fill2_d fill_grid2 fill_grid2_d;
-    3: [x xs, y ys, z zs] eval3 eval3_x4 eval3_x8 eval3_d fill3 fill3_d fill_grid3 fill_grid3_d;
-    4: [x xs, y ys, z zs, w ws] eval4 eval4_x4 eval4_x8 eval4_d fill4 fill4_d fill_grid4 fill_grid4_d;
+    1: [x] eval1 eval1_x4 eval1_x8 eval1_d;
+    2: [x, y] eval2 eval2_x4 eval2_x8 eval2_d;
+    3: [x, y, z] eval3 eval3_x4 eval3_x8 eval3_d;
+    4: [x, y, z, w] eval4 eval4_x4 eval4_x8 eval4_d;
 }

@@ -3,14 +3,11 @@
 //! per cell) and every value still equal to the scalar reference bit for bit.
 
 use core::fmt;
-use core::marker::PhantomData;
 
-use crate::fill::{
-    BatchLanes, Dim, HashSource, NoiseFields, NoiseFieldsFor, Widest, lens, noise_points,
-};
+use crate::fill::{HashSource, NoisePoints, Points};
 use crate::hash::{CELLS, PERIOD, hash2, perm};
 use crate::kernel::{self, Axis, MAX_CORNERS, axis, per_corner};
-use crate::lane::{Lane, MAX_LANES};
+use crate::lane::{Batch, Dim, Isa, Job, Lane, MAX_LANES};
 
 /// A uniform grid of `N`-dimensional sample points.
 ///
@@ -470,126 +467,66 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
     }
 }
 
-/// Fills a grid with noise. Lengths must have been checked.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-pub(crate) fn fill_grid_noise<const N: usize>(
-    function: &'static str,
-    hash: HashSource,
-    off: [u32; 4],
-    grid: &Grid<N>,
-    out: &mut [f32],
-) -> Result<(), GridMismatch>
+/// What a value grid fill evaluates, written once for any lanes: the noise
+/// ([`NoisePoints`]) or a fractal. Lengths must have been checked.
+pub(crate) trait GridFill<const N: usize> {
+    fn run<L: Lane>(&self, grid: &Grid<N>, out: &mut [f32]);
+}
+
+impl<const N: usize> GridFill<N> for NoisePoints<false>
 where
     Dim<N>: GridScratch,
-{
-    grid.check(function, out.len())?;
-    #[cfg(all(
-        feature = "runtime-dispatch",
-        target_arch = "x86_64",
-        not(target_feature = "avx2")
-    ))]
-    if crate::avx2::try_noise_grid(hash, off, grid, out) {
-        return Ok(());
-    }
-    noise_grid::<Widest, N>(hash, off, grid, out);
-    Ok(())
-}
-
-/// The grid fill of `noise` on lanes `L`. Lengths must have been checked.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-pub(crate) fn noise_grid<L: Lane, const N: usize>(
-    hash: HashSource,
-    off: [u32; 4],
-    grid: &Grid<N>,
-    out: &mut [f32],
-) where
-    Dim<N>: GridScratch,
-{
-    let coord = |k, t| grid.coord(k, t);
-    match hash {
-        HashSource::Compute => {
-            grid_engine::<L, kernel::Compute, N>(grid.size, off, out, coord, &Store)
-        }
-        HashSource::Table => grid_engine::<L, kernel::Table, N>(grid.size, off, out, coord, &Store),
-    }
-}
-
-/// Fills a grid with noise and its gradient (row by row, in column chunks, through the
-/// batch kernel: bits of the scalar `noiseN_d` at each sample's coordinate).
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-pub(crate) fn fill_grid_noise_d<const N: usize>(
-    function: &'static str,
-    hash: HashSource,
-    off: [u32; 4],
-    grid: &Grid<N>,
-    out: &mut [f32],
-    mut grads: [&mut [f32]; N],
-) -> Result<(), GridMismatch>
-where
-    Dim<N>: BatchLanes,
-    NoiseFields<true>: NoiseFieldsFor<N, N>,
-{
-    grid.check_all(function, out.len(), lens(&grads))?;
-    #[cfg(all(
-        feature = "runtime-dispatch",
-        target_arch = "x86_64",
-        not(target_feature = "avx2")
-    ))]
-    if crate::avx2::try_noise_grid_d::<N>(hash, off, grid, out, &mut grads) {
-        return Ok(());
-    }
-    noise_grid_d::<<Dim<N> as BatchLanes>::D, N>(hash, off, grid, out, &mut grads);
-    Ok(())
-}
-
-/// The grid fill with derivatives on lanes `L`. Lengths must have been checked.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-pub(crate) fn noise_grid_d<L: Lane, const N: usize>(
-    hash: HashSource,
-    off: [u32; 4],
-    grid: &Grid<N>,
-    out: &mut [f32],
-    grads: &mut [&mut [f32]; N],
-) where
-    NoiseFields<true>: NoiseFieldsFor<N, N>,
-{
-    grid_chunks(
-        grid,
-        out,
-        grads,
-        &NoiseChunk::<L> {
-            hash,
-            off,
-            lanes: PhantomData,
-        },
-    );
-}
-
-/// A batch fill run on one chunk of a grid row (a trait, not a closure, for the reason
-/// [`PointField`](crate::fill::PointField) is one).
-pub(crate) trait ChunkFill<const N: usize, const G: usize> {
-    fn fill(&self, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; G]);
-}
-
-/// The noise with its gradient on lanes `L`.
-struct NoiseChunk<L> {
-    hash: HashSource,
-    off: [u32; 4],
-    lanes: PhantomData<L>,
-}
-
-impl<L: Lane, const N: usize> ChunkFill<N, N> for NoiseChunk<L>
-where
-    NoiseFields<true>: NoiseFieldsFor<N, N>,
 {
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
-    fn fill(&self, inputs: [&[f32]; N], out: &mut [f32], grads: &mut [&mut [f32]; N]) {
-        noise_points::<L, N, N, true>(self.hash, self.off, inputs, out, grads);
+    fn run<L: Lane>(&self, grid: &Grid<N>, out: &mut [f32]) {
+        let coord = |k, t| grid.coord(k, t);
+        let (size, off) = (grid.size, self.off);
+        match self.hash {
+            HashSource::Compute => {
+                grid_engine::<L, kernel::Compute, N>(size, off, out, coord, &Store)
+            }
+            HashSource::Table => grid_engine::<L, kernel::Table, N>(size, off, out, coord, &Store),
+        }
+    }
+}
+
+/// A value grid fill whose length was checked, on the grid lanes of the instruction set
+/// it runs on.
+pub(crate) struct GridJob<'a, S, const N: usize> {
+    pub(crate) source: S,
+    pub(crate) grid: &'a Grid<N>,
+    pub(crate) out: &'a mut [f32],
+}
+
+impl<I: Isa, S: GridFill<N>, const N: usize> Job<I> for GridJob<'_, S, N> {
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn run(self) {
+        self.source.run::<I::Grid>(self.grid, self.out);
+    }
+}
+
+/// A grid fill with a gradient whose lengths were checked: row by row through the batch
+/// fill of `points` (see [`grid_chunks`]), on the batch lanes of the instruction set it
+/// runs on.
+pub(crate) struct RowsJob<'a, P, const N: usize> {
+    pub(crate) points: P,
+    pub(crate) grid: &'a Grid<N>,
+    pub(crate) out: &'a mut [f32],
+    pub(crate) grads: [&'a mut [f32]; N],
+}
+
+impl<I: Batch<N, N>, P: Points<N, N>, const N: usize> Job<I> for RowsJob<'_, P, N> {
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn run(mut self) {
+        grid_chunks::<<I as Batch<N, N>>::L, N, N>(
+            self.grid,
+            self.out,
+            &mut self.grads,
+            &self.points,
+        );
     }
 }
 
@@ -598,11 +535,11 @@ where
 /// sample). Lengths must have been checked.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-pub(crate) fn grid_chunks<const N: usize, const G: usize>(
+pub(crate) fn grid_chunks<L: Lane, const N: usize, const G: usize>(
     grid: &Grid<N>,
     out: &mut [f32],
     grads: &mut [&mut [f32]; G],
-    job: &impl ChunkFill<N, G>,
+    points: &impl Points<N, G>,
 ) {
     let w = grid.size[0];
     let rows: usize = grid.size[1..].iter().product();
@@ -628,38 +565,8 @@ pub(crate) fn grid_chunks<const N: usize, const G: usize>(
                 *i = &c[..cols];
             }
             let mut g = grads.each_mut().map(|g| &mut g[base..base + cols]);
-            job.fill(inputs, &mut out[base..base + cols], &mut g);
+            points.run::<L>(inputs, &mut out[base..base + cols], &mut g);
             c0 += cols;
         }
     }
-}
-
-macro_rules! grid_fns {
-    ($($dim:literal: $fill:ident, $with:ident;)*) => {$(
-        #[doc = concat!("Fills `out` with ", $dim, "D noise at every sample of `grid` (layout and \
-            coordinates as [`Grid`] documents), with the default [`HashSource`].")]
-        ///
-        /// Every value equals the scalar reference at the sample's coordinate, bit for bit.
-        /// `out.len()` must be the number of samples, else nothing is written and
-        /// [`GridMismatch`] says what was expected.
-        // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-        #[allow(clippy::missing_inline_in_public_items)]
-        pub fn $fill(grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
-            fill_grid_noise(stringify!($fill), HashSource::default(), [0; 4], grid, out)
-        }
-
-        #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
-        // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-        #[allow(clippy::missing_inline_in_public_items)]
-        pub fn $with(hash: HashSource, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
-            fill_grid_noise(stringify!($with), hash, [0; 4], grid, out)
-        }
-    )*};
-}
-
-grid_fns! {
-    1: fill_grid1, fill_grid1_with;
-    2: fill_grid2, fill_grid2_with;
-    3: fill_grid3, fill_grid3_with;
-    4: fill_grid4, fill_grid4_with;
 }

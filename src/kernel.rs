@@ -201,7 +201,7 @@ fn corner<L: Lane, S: Strategy, const N: usize, const C: usize>(
 ) -> L {
     // (Plain code, no closures, in the kernel: a closure cannot be `#[inline(always)]` on
     // stable Rust, and the AVX2 path of `avx2.rs` needs the kernel inlined into its
-    // `#[target_feature]` entry functions.)
+    // `#[target_feature]` entry function.)
     if C >= 1 << N {
         return L::splat(0.0);
     }

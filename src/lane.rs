@@ -234,6 +234,60 @@ macro_rules! impl_lane {
     };
 }
 
+/// The native lanes of the build: `f32x16` where the target has 512-bit vectors
+/// (AVX-512F), `f32x8` where it has 256-bit vectors (AVX), else `f32x4`.
+#[cfg(target_feature = "avx512f")]
+pub(crate) type Widest = wide::f32x16;
+#[cfg(all(target_feature = "avx", not(target_feature = "avx512f")))]
+pub(crate) type Widest = wide::f32x8;
+#[cfg(not(target_feature = "avx"))]
+pub(crate) type Widest = wide::f32x4;
+
+/// A dimension, to pick per-dimension types (lanes, grid scratch) by type.
+pub(crate) struct Dim<const N: usize>;
+
+/// The lanes one instruction set runs the fills on (the dispatch layer implements it once
+/// per instruction set; the fills are written against it). The batch lanes are vectors
+/// side by side ([`Pair`]) where that was measured faster, per dimension, for the value
+/// fills (`V1..V4`) and for the fills with a gradient (`D1..D4`, more live state per lane).
+pub(crate) trait Isa {
+    type V1: Lane;
+    type V2: Lane;
+    type V3: Lane;
+    type V4: Lane;
+    type D1: Lane;
+    type D2: Lane;
+    type D3: Lane;
+    type D4: Lane;
+    /// The lanes of the value grid fills (one vector).
+    type Grid: Lane;
+}
+
+/// The batch lanes of an instruction set for dimension `N` with `G` extra outputs (`0`: a
+/// value fill; `N`: a fill with a gradient).
+pub(crate) trait Batch<const N: usize, const G: usize> {
+    type L: Lane;
+}
+
+macro_rules! batch {
+    ($($n:literal, $g:literal => $t:ident;)*) => {$(
+        impl<I: Isa> Batch<$n, $g> for I {
+            type L = I::$t;
+        }
+    )*};
+}
+batch! {
+    1, 0 => V1; 2, 0 => V2; 3, 0 => V3; 4, 0 => V4;
+    1, 1 => D1; 2, 2 => D2; 3, 3 => D3; 4, 4 => D4;
+}
+
+/// A fill ready to run, on the lanes of instruction set `I`. The dispatch layer runs it on
+/// one instruction set (inside a `#[target_feature]` function for a dispatched one); the
+/// fill's code is the same generic code for all of them.
+pub(crate) trait Job<I> {
+    fn run(self);
+}
+
 /// Two vectors of `L` evaluated side by side. The kernel on one vector is a few long
 /// dependency chains (the hash of a 3D corner is three `P` steps of six dependent operations
 /// each); two independent halves let the CPU overlap them. Every operation is `L`'s, lane

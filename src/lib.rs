@@ -178,12 +178,32 @@
 
 pub use wide;
 
-#[cfg(all(
-    feature = "runtime-dispatch",
-    target_arch = "x86_64",
-    not(target_feature = "avx2")
-))]
-mod avx2;
+/// `yes` items where the fills dispatch to AVX2 at run time (the `runtime-dispatch`
+/// feature on an x86-64 build without AVX2), `no` items elsewhere: the one place that
+/// condition is written.
+macro_rules! runtime_dispatch {
+    (yes: { $($yes:item)* } no: { $($no:item)* }) => {
+        $(
+            #[cfg(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx2")))]
+            $yes
+        )*
+        $(
+            #[cfg(not(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx2"))))]
+            $no
+        )*
+    };
+}
+
+// The layers, each using only those above it in this list: lane types and CPU detection
+// (`lane`, `avx2`), the hash and the kernel (`hash`, `kernel`), the fills written once for
+// any lanes (`fill`, `grid`, `fractal`, `modified`), the dispatch layer (`dispatch`), the
+// public fills (`entry`).
+runtime_dispatch! {
+    yes: { mod avx2; }
+    no: {}
+}
+mod dispatch;
+mod entry;
 mod fill;
 mod fractal;
 mod grid;
@@ -194,15 +214,14 @@ mod modified;
 pub mod perlin;
 pub mod shaders;
 
-pub use fill::{
-    HashSource, LengthMismatch, fill1, fill1_with, fill2, fill2_with, fill3, fill3_with, fill4,
+pub use entry::{
+    fill_grid1, fill_grid1_with, fill_grid2, fill_grid2_with, fill_grid3, fill_grid3_with,
+    fill_grid4, fill_grid4_with, fill1, fill1_with, fill2, fill2_with, fill3, fill3_with, fill4,
     fill4_with,
 };
+pub use fill::{HashSource, LengthMismatch};
 pub use fractal::{DEFAULT_LACUNARITY, Fractal, FractalKind, MAX_OCTAVES};
-pub use grid::{
-    Grid, GridMismatch, fill_grid1, fill_grid1_with, fill_grid2, fill_grid2_with, fill_grid3,
-    fill_grid3_with, fill_grid4, fill_grid4_with,
-};
+pub use grid::{Grid, GridMismatch};
 
 pub use hash::PERIOD;
 pub use modified::{Lanes, ModifiedNoise};

@@ -1,8 +1,7 @@
 //! [`ModifiedNoise`]: the noise as a small `Copy` value that carries the options (seed,
 //! hash source), with one method per dimension for points, lanes, fills and grids.
 
-use crate::fill::{HashSource, LengthMismatch, fill_noise};
-use crate::grid::{Grid, GridMismatch, fill_grid_noise, fill_grid_noise_d};
+use crate::fill::HashSource;
 use crate::hash::offsets;
 use crate::kernel::{self, Compute, Table};
 use crate::lane::Lane;
@@ -65,7 +64,7 @@ pub struct ModifiedNoise {
     seed: u32,
     hash: Option<HashSource>,
     /// `offsets(seed)`, kept so that no method recomputes it.
-    off: [u32; 4],
+    pub(crate) off: [u32; 4],
 }
 
 impl ModifiedNoise {
@@ -153,14 +152,13 @@ impl ModifiedNoise {
 
     /// The hash source of the fills.
     #[inline]
-    fn fill_hash(&self) -> HashSource {
+    pub(crate) fn fill_hash(&self) -> HashSource {
         self.hash.unwrap_or_default()
     }
 }
 
 macro_rules! methods {
-    ($($dim:literal: $noise:ident $noise_d:ident $fill:ident $fill_d:ident $grid:ident $grid_d:ident
-        $bound:literal [$($x:ident $xs:ident),+];)*) => {
+    ($($dim:literal: $noise:ident $noise_d:ident $bound:literal [$($x:ident),+];)*) => {
         impl ModifiedNoise {$(
             #[doc = concat!($dim, "D noise at one point (`f32`) or at 4 or 8 points (`f32x4`, `f32x8`).")]
             ///
@@ -184,83 +182,15 @@ macro_rules! methods {
                 self.eval_d::<L, $dim>([$($x),+])
             }
 
-            #[doc = concat!("Fills `out[i]` with ", $dim, "D noise at the `i`-th point of the input \
-                slices, as [`fill", $dim, "`](crate::fill", $dim, ") does, with this seed and hash source.")]
-            ///
-            /// # Errors
-            ///
-            /// [`LengthMismatch`] if the slices differ in length; nothing is written then.
-            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-            #[allow(clippy::missing_inline_in_public_items)]
-            pub fn $fill(&self, $($xs: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-                fill_noise::<_, 0, false>(concat!("ModifiedNoise::", stringify!($fill)),
-                    self.fill_hash(), self.off, [$($xs),+], out, [])
-            }
-
-            #[doc = concat!("Fills `out[i]` with ", $dim, "D noise and `grad[k][i]` with its \
-                derivative along axis `k` (d/dx first), at the `i`-th point of the input slices: \
-                the bits of [`ModifiedNoise::", stringify!($noise_d), "`] at each point, tails included.")]
-            ///
-            /// # Errors
-            ///
-            /// [`LengthMismatch`] unless all slices have one length; nothing is written then.
-            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-            #[allow(clippy::missing_inline_in_public_items)]
-            pub fn $fill_d(
-                &self,
-                $($xs: &[f32],)+
-                out: &mut [f32],
-                grad: [&mut [f32]; $dim],
-            ) -> Result<(), LengthMismatch> {
-                fill_noise::<_, $dim, true>(concat!("ModifiedNoise::", stringify!($fill_d)),
-                    self.fill_hash(), self.off, [$($xs),+], out, grad)
-            }
-
-            #[doc = concat!("Fills `out` with ", $dim, "D noise at every sample of `grid`, as \
-                [`fill_grid", $dim, "`](crate::fill_grid", $dim, ") does, with this seed and hash source.")]
-            ///
-            /// # Errors
-            ///
-            /// [`GridMismatch`] unless `out.len()` is the number of samples; nothing is
-            /// written then.
-            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-            #[allow(clippy::missing_inline_in_public_items)]
-            pub fn $grid(&self, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
-                fill_grid_noise(concat!("ModifiedNoise::", stringify!($grid)), self.fill_hash(),
-                    self.off, grid, out)
-            }
-
-            #[doc = concat!("Fills `out` with ", $dim, "D noise and `grad[k]` with its derivative \
-                along axis `k` at every sample of `grid` (layout and coordinates as [`Grid`] documents): \
-                the bits of [`ModifiedNoise::", stringify!($noise_d), "`] at each sample's coordinate.")]
-            ///
-            /// Tiles reproduce the whole grid. (Evaluated row by row with the batch kernel; the
-            /// cell coherence of the value-only grid fill is not exploited here.)
-            ///
-            /// # Errors
-            ///
-            /// [`GridMismatch`] unless every output holds one value per sample; nothing is
-            /// written then.
-            // Not `#[inline]`: a fill is compiled once, in this crate (see `fill.rs`).
-            #[allow(clippy::missing_inline_in_public_items)]
-            pub fn $grid_d(
-                &self,
-                grid: &Grid<$dim>,
-                out: &mut [f32],
-                grad: [&mut [f32]; $dim],
-            ) -> Result<(), GridMismatch> {
-                fill_grid_noise_d(concat!("ModifiedNoise::", stringify!($grid_d)), self.fill_hash(),
-                    self.off, grid, out, grad)
-            }
         )*}
     };
 }
 
 methods! {
-    1: noise1 noise1_d fill1 fill1_d fill_grid1 fill_grid1_d "0.5" [x xs];
-    2: noise2 noise2_d fill2 fill2_d fill_grid2 fill_grid2_d "1" [x xs, y ys];
-    3: noise3 noise3_d fill3 fill3_d fill_grid3 fill_grid3_d "1.5" [x xs, y ys, z zs];
-    4: noise4 noise4_d fill4 fill4_d fill_grid4 fill_grid4_d "2" [x xs, y ys, z zs, w ws];
+    1: noise1 noise1_d "0.5" [x];
+    2: noise2 noise2_d "1" [x, y];
+    3: noise3 noise3_d "1.5" [x, y, z];
+    4: noise4 noise4_d "2" [x, y, z, w];
 }
 
 /// The `noise` crate's traits (feature `noise`): `ModifiedNoise` as a source in noise-rs's

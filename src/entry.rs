@@ -1,0 +1,322 @@
+//! The public fills: each one checks its lengths and runs through the dispatch layer
+//! (`dispatch.rs`) on the lanes of the CPU it runs on. Nothing here is generic over lanes.
+//!
+//! The public fills are deliberately not `#[inline]`: each one pulls in every lane width,
+//! hash source and dispatch target, and an `#[inline]` function is compiled again in every
+//! crate that calls it. With them inline, `cargo build --release --tests` from a clean
+//! target took 26 minutes on 2 cores; a call per fill costs nothing next to the fill.
+
+use crate::dispatch::{self, Avx2, Native};
+use crate::fill::{BatchJob, HashSource, LengthMismatch, NoisePoints, Points, check_lengths, lens};
+use crate::fractal::{Fractal, FractalPoints};
+use crate::grid::{Grid, GridFill, GridJob, GridMismatch, RowsJob};
+use crate::lane::Batch;
+use crate::modified::ModifiedNoise;
+
+/// The batch fill of `points` at the points of `inputs`, after the length check.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn points<P: Points<N, G>, const N: usize, const G: usize>(
+    function: &'static str,
+    points: P,
+    inputs: [&[f32]; N],
+    out: &mut [f32],
+    grads: [&mut [f32]; G],
+) -> Result<(), LengthMismatch>
+where
+    Native: Batch<N, G>,
+    Avx2: Batch<N, G>,
+{
+    check_lengths(function, inputs, out.len(), lens(&grads))?;
+    dispatch::run(BatchJob {
+        points,
+        inputs,
+        out,
+        grads,
+    });
+    Ok(())
+}
+
+/// The value grid fill of `source`, after the length check.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn grid_values<S: GridFill<N>, const N: usize>(
+    function: &'static str,
+    source: S,
+    grid: &Grid<N>,
+    out: &mut [f32],
+) -> Result<(), GridMismatch> {
+    grid.check(function, out.len())?;
+    dispatch::run(GridJob { source, grid, out });
+    Ok(())
+}
+
+/// The grid fill with a gradient of `points` (row by row through the batch fill), after
+/// the length check.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn grid_rows<P: Points<N, N>, const N: usize>(
+    function: &'static str,
+    points: P,
+    grid: &Grid<N>,
+    out: &mut [f32],
+    grads: [&mut [f32]; N],
+) -> Result<(), GridMismatch>
+where
+    Native: Batch<N, N>,
+    Avx2: Batch<N, N>,
+{
+    grid.check_all(function, out.len(), lens(&grads))?;
+    dispatch::run(RowsJob {
+        points,
+        grid,
+        out,
+        grads,
+    });
+    Ok(())
+}
+
+/// The unseeded noise of the free functions.
+#[inline]
+fn plain(hash: HashSource) -> NoisePoints<false> {
+    NoisePoints { hash, off: [0; 4] }
+}
+
+macro_rules! fill_fns {
+    ($($dim:literal: $fill:ident, $with:ident, [$($x:ident),+];)*) => {$(
+        #[doc = concat!("Fills `out[i]` with ", $dim, "D noise at the `i`-th point of the input \
+            slices, with the default [`HashSource`].")]
+        ///
+        /// Uses the widest lanes the build has; every value equals the scalar reference bit
+        /// for bit, tails included. All slices must have the same length (any length,
+        /// including 0), else nothing is written and [`LengthMismatch`] names the lengths.
+        // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+        #[allow(clippy::missing_inline_in_public_items)]
+        pub fn $fill($($x: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
+            points(stringify!($fill), plain(HashSource::default()), [$($x),+], out, [])
+        }
+
+        #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
+        // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+        #[allow(clippy::missing_inline_in_public_items)]
+        pub fn $with(
+            hash: HashSource,
+            $($x: &[f32],)+
+            out: &mut [f32],
+        ) -> Result<(), LengthMismatch> {
+            points(stringify!($with), plain(hash), [$($x),+], out, [])
+        }
+    )*};
+}
+
+fill_fns! {
+    1: fill1, fill1_with, [xs];
+    2: fill2, fill2_with, [xs, ys];
+    3: fill3, fill3_with, [xs, ys, zs];
+    4: fill4, fill4_with, [xs, ys, zs, ws];
+}
+
+macro_rules! grid_fns {
+    ($($dim:literal: $fill:ident, $with:ident;)*) => {$(
+        #[doc = concat!("Fills `out` with ", $dim, "D noise at every sample of `grid` (layout and \
+            coordinates as [`Grid`] documents), with the default [`HashSource`].")]
+        ///
+        /// Every value equals the scalar reference at the sample's coordinate, bit for bit.
+        /// `out.len()` must be the number of samples, else nothing is written and
+        /// [`GridMismatch`] says what was expected.
+        // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+        #[allow(clippy::missing_inline_in_public_items)]
+        pub fn $fill(grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
+            grid_values(stringify!($fill), plain(HashSource::default()), grid, out)
+        }
+
+        #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
+        // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+        #[allow(clippy::missing_inline_in_public_items)]
+        pub fn $with(hash: HashSource, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
+            grid_values(stringify!($with), plain(hash), grid, out)
+        }
+    )*};
+}
+
+grid_fns! {
+    1: fill_grid1, fill_grid1_with;
+    2: fill_grid2, fill_grid2_with;
+    3: fill_grid3, fill_grid3_with;
+    4: fill_grid4, fill_grid4_with;
+}
+
+impl ModifiedNoise {
+    /// The noise of the value fills, with this seed and hash source.
+    #[inline]
+    fn points(&self) -> NoisePoints<false> {
+        NoisePoints {
+            hash: self.fill_hash(),
+            off: self.off,
+        }
+    }
+
+    /// The noise of the fills with a gradient.
+    #[inline]
+    fn points_d(&self) -> NoisePoints<true> {
+        NoisePoints {
+            hash: self.fill_hash(),
+            off: self.off,
+        }
+    }
+}
+
+macro_rules! noise_fills {
+    ($($dim:literal: $noise_d:ident $fill:ident $fill_d:ident $grid:ident $grid_d:ident
+        [$($xs:ident),+];)*) => {
+        impl ModifiedNoise {$(
+            #[doc = concat!("Fills `out[i]` with ", $dim, "D noise at the `i`-th point of the input \
+                slices, as [`fill", $dim, "`](crate::fill", $dim, ") does, with this seed and hash source.")]
+            ///
+            /// # Errors
+            ///
+            /// [`LengthMismatch`] if the slices differ in length; nothing is written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
+            pub fn $fill(&self, $($xs: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
+                points(concat!("ModifiedNoise::", stringify!($fill)), self.points(), [$($xs),+], out, [])
+            }
+
+            #[doc = concat!("Fills `out[i]` with ", $dim, "D noise and `grad[k][i]` with its \
+                derivative along axis `k` (d/dx first), at the `i`-th point of the input slices: \
+                the bits of [`ModifiedNoise::", stringify!($noise_d), "`] at each point, tails included.")]
+            ///
+            /// # Errors
+            ///
+            /// [`LengthMismatch`] unless all slices have one length; nothing is written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
+            pub fn $fill_d(
+                &self,
+                $($xs: &[f32],)+
+                out: &mut [f32],
+                grad: [&mut [f32]; $dim],
+            ) -> Result<(), LengthMismatch> {
+                points(concat!("ModifiedNoise::", stringify!($fill_d)), self.points_d(), [$($xs),+], out, grad)
+            }
+
+            #[doc = concat!("Fills `out` with ", $dim, "D noise at every sample of `grid`, as \
+                [`fill_grid", $dim, "`](crate::fill_grid", $dim, ") does, with this seed and hash source.")]
+            ///
+            /// # Errors
+            ///
+            /// [`GridMismatch`] unless `out.len()` is the number of samples; nothing is
+            /// written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
+            pub fn $grid(&self, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
+                grid_values(concat!("ModifiedNoise::", stringify!($grid)), self.points(), grid, out)
+            }
+
+            #[doc = concat!("Fills `out` with ", $dim, "D noise and `grad[k]` with its derivative \
+                along axis `k` at every sample of `grid` (layout and coordinates as [`Grid`] documents): \
+                the bits of [`ModifiedNoise::", stringify!($noise_d), "`] at each sample's coordinate.")]
+            ///
+            /// Tiles reproduce the whole grid. (Evaluated row by row with the batch kernel; the
+            /// cell coherence of the value-only grid fill is not exploited here.)
+            ///
+            /// # Errors
+            ///
+            /// [`GridMismatch`] unless every output holds one value per sample; nothing is
+            /// written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
+            pub fn $grid_d(
+                &self,
+                grid: &Grid<$dim>,
+                out: &mut [f32],
+                grad: [&mut [f32]; $dim],
+            ) -> Result<(), GridMismatch> {
+                grid_rows(concat!("ModifiedNoise::", stringify!($grid_d)), self.points_d(), grid, out, grad)
+            }
+        )*}
+    };
+}
+
+noise_fills! {
+    1: noise1_d fill1 fill1_d fill_grid1 fill_grid1_d [xs];
+    2: noise2_d fill2 fill2_d fill_grid2 fill_grid2_d [xs, ys];
+    3: noise3_d fill3 fill3_d fill_grid3 fill_grid3_d [xs, ys, zs];
+    4: noise4_d fill4 fill4_d fill_grid4 fill_grid4_d [xs, ys, zs, ws];
+}
+
+macro_rules! fractal_fills {
+    ($($dim:literal: $eval_d:ident $fill:ident $fill_d:ident $grid:ident $grid_d:ident
+        [$($xs:ident),+];)*) => {
+        impl Fractal {$(
+            #[doc = concat!("Fills `out[i]` with the fractal at the `i`-th point of the inputs, as [`",
+                "fill", stringify!($dim), "`](crate::fill", stringify!($dim), ") does for noise.")]
+            ///
+            /// # Errors
+            ///
+            /// [`LengthMismatch`] if the slices differ in length; nothing is written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
+            pub fn $fill(&self, $($xs: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
+                points(concat!("Fractal::", stringify!($fill)), FractalPoints::<false>(self), [$($xs),+], out, [])
+            }
+
+            #[doc = concat!("Fills `out[i]` with the fractal and `grad[k][i]` with its derivative along \
+                axis `k`, at the `i`-th point of the inputs: the bits of [`Fractal::", stringify!($eval_d), "`].")]
+            ///
+            /// # Errors
+            ///
+            /// [`LengthMismatch`] unless all slices have one length; nothing is written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
+            pub fn $fill_d(
+                &self,
+                $($xs: &[f32],)+
+                out: &mut [f32],
+                grad: [&mut [f32]; $dim],
+            ) -> Result<(), LengthMismatch> {
+                points(concat!("Fractal::", stringify!($fill_d)), FractalPoints::<true>(self), [$($xs),+], out, grad)
+            }
+
+            #[doc = concat!("Fills `out` with the fractal at every sample of `grid`, as [`",
+                "fill_grid", stringify!($dim), "`](crate::fill_grid", stringify!($dim), ") does for noise. ",
+                "Octave `o` samples the noise at the grid coordinate times `freq_o`.")]
+            ///
+            /// # Errors
+            ///
+            /// [`GridMismatch`] unless `out.len()` is the number of samples; nothing is
+            /// written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
+            pub fn $grid(&self, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
+                grid_values(concat!("Fractal::", stringify!($grid)), FractalPoints::<false>(self), grid, out)
+            }
+
+            #[doc = concat!("Fills `out` with the fractal and `grad[k]` with its derivative along axis \
+                `k` at every sample of `grid`: the bits of [`Fractal::", stringify!($eval_d),
+                "`] at each sample's coordinate; tiles reproduce the whole grid.")]
+            ///
+            /// # Errors
+            ///
+            /// [`GridMismatch`] unless every output holds one value per sample; nothing is
+            /// written then.
+            // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
+            #[allow(clippy::missing_inline_in_public_items)]
+            pub fn $grid_d(
+                &self,
+                grid: &Grid<$dim>,
+                out: &mut [f32],
+                grad: [&mut [f32]; $dim],
+            ) -> Result<(), GridMismatch> {
+                grid_rows(concat!("Fractal::", stringify!($grid_d)), FractalPoints::<true>(self), grid, out, grad)
+            }
+        )*}
+    };
+}
+
+fractal_fills! {
+    1: eval1_d fill1 fill1_d fill_grid1 fill_grid1_d [xs];
+    2: eval2_d fill2 fill2_d fill_grid2 fill_grid2_d [xs, ys];
+    3: eval3_d fill3 fill3_d fill_grid3 fill_grid3_d [xs, ys, zs];
+    4: eval4_d fill4 fill4_d fill_grid4 fill_grid4_d [xs, ys, zs, ws];
+}
