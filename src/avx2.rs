@@ -1,6 +1,5 @@
 //! AVX2 lanes for the run-time dispatch of x86-64 builds compiled without AVX2 (the
-//! default `x86_64-unknown-linux-gnu` target is SSE2 only): the lane type, the CPU
-//! detection, and the one `#[target_feature(enable = "avx2")]` entry point that runs any
+//! default `x86_64-unknown-linux-gnu` target is SSE2 only): the lane type and the one `#[target_feature(enable = "avx2")]` entry point that runs any
 //! fill ([`Job`]) on them. The dispatch layer (`dispatch.rs`) decides when.
 //!
 //! `wide` chooses its backend when it is compiled, so a default build's `wide` types are
@@ -17,7 +16,7 @@
 //! exists only while code runs inside [`entry`], the `#[target_feature(enable = "avx2")]`
 //! function below. The types are private to this module; outside it they are named only
 //! as the lanes of the [`Avx2`] instruction set, and a [`Job`] on those lanes runs only
-//! through [`try_run`], which calls [`entry`] after [`available`] returned `true`. Loads
+//! through [`try_run`], which calls [`entry`] after `cpu::avx2()` returned `true`. Loads
 //! and stores go through `first_chunk`, so they stay in bounds.
 
 #![allow(unsafe_code)]
@@ -31,7 +30,6 @@ use core::arch::x86_64::{
     _mm256_xor_ps,
 };
 use core::ops::{Add, Div, Mul, Sub};
-use core::sync::atomic::{AtomicU8, Ordering};
 
 use crate::lane::{Isa, Job, Lane, Pair, SIGN};
 
@@ -206,59 +204,13 @@ impl Isa for Avx2 {
     type Grid = F8;
 }
 
-/// 0: not checked yet, 1: no AVX2, 2: AVX2.
-static STATE: AtomicU8 = AtomicU8::new(0);
-
-/// Whether this CPU and operating system run AVX2 code (checked once, then cached).
-#[inline]
-pub(crate) fn available() -> bool {
-    match STATE.load(Ordering::Relaxed) {
-        1 => false,
-        2 => true,
-        _ => {
-            let yes = detect();
-            STATE.store(if yes { 2 } else { 1 }, Ordering::Relaxed);
-            yes
-        }
-    }
-}
-
-/// CPUID and XGETBV: the CPU has AVX and AVX2, and the operating system saves the AVX
-/// registers (OSXSAVE, and XCR0 with the SSE and AVX state bits).
-#[allow(unused_unsafe)] // `__cpuid` is a safe function on newer compilers
-fn detect() -> bool {
-    use core::arch::x86_64::{__cpuid, __cpuid_count};
-    // SAFETY: CPUID exists on every x86-64 CPU.
-    let max = unsafe { __cpuid(0) }.eax;
-    if max < 7 {
-        return false;
-    }
-    let l1 = unsafe { __cpuid(1) };
-    let (osxsave, avx) = (l1.ecx & (1 << 27) != 0, l1.ecx & (1 << 28) != 0);
-    if !(osxsave && avx) {
-        return false;
-    }
-    // SAFETY: OSXSAVE is set, so XGETBV is enabled.
-    if unsafe { xcr0() } & 0b110 != 0b110 {
-        return false;
-    }
-    unsafe { __cpuid_count(7, 0) }.ebx & (1 << 5) != 0
-}
-
-/// XCR0, the register of the state components the operating system saves.
-#[target_feature(enable = "xsave")]
-unsafe fn xcr0() -> u64 {
-    // SAFETY: the caller checked OSXSAVE; the function enables the `xsave` feature.
-    unsafe { core::arch::x86_64::_xgetbv(0) }
-}
-
 /// Runs `job` on AVX2 if this CPU and operating system have it; gives it back if not.
 #[inline]
 pub(crate) fn try_run<J: Job<Avx2>>(job: J) -> Option<J> {
-    if !available() {
+    if !crate::cpu::avx2() {
         return Some(job);
     }
-    // SAFETY: `available()` found AVX2 on this CPU and operating system.
+    // SAFETY: `cpu::avx2()` found AVX2 on this CPU and operating system.
     unsafe { entry(job) };
     None
 }
@@ -267,15 +219,4 @@ pub(crate) fn try_run<J: Job<Avx2>>(job: J) -> Option<J> {
 #[target_feature(enable = "avx2")]
 fn entry<J: Job<Avx2>>(job: J) {
     job.run();
-}
-
-#[cfg(test)]
-mod tests {
-    extern crate std;
-
-    /// The detection agrees with the standard library's.
-    #[test]
-    fn detection_matches_std() {
-        assert_eq!(super::available(), std::is_x86_feature_detected!("avx2"));
-    }
 }

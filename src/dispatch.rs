@@ -5,10 +5,13 @@
 //! call [`run`].
 //!
 //! The instruction sets: [`Native`], the build's own lanes (`wide`, whose backend is fixed
-//! when it is compiled), and, with the `runtime-dispatch` feature on an x86-64 build
-//! without AVX2, [`Avx2`] (the lanes of `avx2.rs`), chosen once the CPU was found to
-//! have it. Elsewhere `Avx2` is another name for `Native`, so that a fill's bounds are the
-//! same on every build.
+//! when it is compiled), and, with the `runtime-dispatch` feature on x86-64, [`Avx512`]
+//! (the lanes of `avx512.rs`, for builds without AVX-512) and [`Avx2`] (the lanes of
+//! `avx2.rs`, for builds without AVX2), each chosen once the CPU was found to have it.
+//! Where a build cannot dispatch to one, its name is another name for `Native`, so that a
+//! fill's bounds are the same on every build.
+
+use core::sync::atomic::{AtomicU8, Ordering};
 
 use crate::fill::HashSource;
 #[cfg(any(target_arch = "x86_64", target_arch = "x86"))]
@@ -67,37 +70,125 @@ impl Isa for Native {
     type Grid = Widest;
 }
 
-runtime_dispatch! {
-    yes: {
-        pub(crate) use crate::avx2::Avx2;
+/// Where the fills run: the build's own lanes, or lanes chosen at run time.
+///
+/// With the `runtime-dispatch` feature (on by default), an x86-64 build runs the batch and
+/// grid fills on AVX-512F lanes when the build lacks AVX-512 and the CPU has it, else on
+/// AVX2 lanes when the build lacks AVX2 and the CPU has it, else on the build's own lanes.
+/// Every path gives the same bits (the tests check each one); only the speed differs.
+/// [`limit_dispatch`] caps the choice, for benchmarks and for testing each path on one
+/// machine. The lane functions (`noise3_x8`, ...) always use the build's own lanes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[non_exhaustive]
+pub enum Dispatch {
+    /// The lanes the build was compiled for (`wide`'s backend for its target features).
+    Build,
+    /// AVX2 lanes, chosen at run time (an x86-64 build without AVX2 on an AVX2 CPU).
+    Avx2,
+    /// AVX-512F lanes, chosen at run time (an x86-64 build without AVX-512 on an
+    /// AVX-512F CPU).
+    Avx512,
+}
 
-        /// Runs `job` on AVX2 where the CPU has it, else on the build's lanes.
+/// The cap set by [`limit_dispatch`], as `Dispatch as u8`.
+static LIMIT: AtomicU8 = AtomicU8::new(Dispatch::Avx512 as u8);
+
+/// Caps the run-time dispatch at `max` for every later fill, in every thread
+/// (`Dispatch::Build`: no run-time dispatch). The values do not change, only the speed: a
+/// benchmark or a test can run each path on one machine. Returns where the fills run from
+/// now on, as [`dispatch`] does.
+///
+/// ```
+/// use mnoise::Dispatch;
+/// let before = mnoise::dispatch();
+/// assert_eq!(mnoise::limit_dispatch(Dispatch::Build), Dispatch::Build);
+/// mnoise::limit_dispatch(Dispatch::Avx512); // the default: no cap
+/// assert_eq!(mnoise::dispatch(), before);
+/// ```
+#[inline]
+pub fn limit_dispatch(max: Dispatch) -> Dispatch {
+    LIMIT.store(max as u8, Ordering::Relaxed);
+    dispatch()
+}
+
+/// Where the fills run now: the most capable path that this build can dispatch to, that
+/// this CPU supports and that [`limit_dispatch`] allows.
+#[inline]
+#[must_use]
+pub fn dispatch() -> Dispatch {
+    if allowed(Dispatch::Avx512) && on_avx512() {
+        Dispatch::Avx512
+    } else if allowed(Dispatch::Avx2) && on_avx2() {
+        Dispatch::Avx2
+    } else {
+        Dispatch::Build
+    }
+}
+
+#[inline]
+fn allowed(d: Dispatch) -> bool {
+    LIMIT.load(Ordering::Relaxed) >= d as u8
+}
+
+dispatch_cfg! {
+    avx512: {
+        pub(crate) use crate::avx512::Avx512;
+
+        /// Runs `job` on AVX-512 if allowed and available; gives it back if not.
         #[cfg_attr(not(debug_assertions), inline(always))]
         #[cfg_attr(debug_assertions, inline)]
-        pub(crate) fn run<J: Job<Native> + Job<Avx2>>(job: J) {
-            if let Some(job) = crate::avx2::try_run(job) {
-                Job::<Native>::run(job);
-            }
+        fn try_avx512<J: Job<Avx512>>(job: J) -> Option<J> {
+            if allowed(Dispatch::Avx512) { crate::avx512::try_run(job) } else { Some(job) }
         }
 
-        /// Whether the fills run on AVX2.
+        /// Whether the CPU runs AVX-512F code.
         #[inline]
-        fn on_avx2() -> bool {
-            crate::avx2::available()
+        fn on_avx512() -> bool {
+            crate::cpu::avx512f()
+        }
+    } else {
+        /// No AVX-512 dispatch in this build: another name for the build's lanes.
+        pub(crate) type Avx512 = Native;
+
+        #[cfg_attr(not(debug_assertions), inline(always))]
+        #[cfg_attr(debug_assertions, inline)]
+        fn try_avx512<J>(job: J) -> Option<J> {
+            Some(job)
+        }
+
+        #[inline]
+        fn on_avx512() -> bool {
+            false
         }
     }
-    no: {
-        /// No dispatch in this build: the fills run on its own lanes.
-        pub(crate) type Avx2 = Native;
+}
 
-        /// Runs `job` on the build's lanes.
+dispatch_cfg! {
+    avx2: {
+        pub(crate) use crate::avx2::Avx2;
+
+        /// Runs `job` on AVX2 if allowed and available; gives it back if not.
         #[cfg_attr(not(debug_assertions), inline(always))]
         #[cfg_attr(debug_assertions, inline)]
-        pub(crate) fn run<J: Job<Native> + Job<Avx2>>(job: J) {
-            Job::<Native>::run(job);
+        fn try_avx2<J: Job<Avx2>>(job: J) -> Option<J> {
+            if allowed(Dispatch::Avx2) { crate::avx2::try_run(job) } else { Some(job) }
         }
 
-        /// Whether the fills run on AVX2 by run-time dispatch (never, in this build).
+        /// Whether the CPU runs AVX2 code.
+        #[inline]
+        fn on_avx2() -> bool {
+            crate::cpu::avx2()
+        }
+    } else {
+        /// No AVX2 dispatch in this build: another name for the build's lanes.
+        pub(crate) type Avx2 = Native;
+
+        #[cfg_attr(not(debug_assertions), inline(always))]
+        #[cfg_attr(debug_assertions, inline)]
+        fn try_avx2<J>(job: J) -> Option<J> {
+            Some(job)
+        }
+
         #[inline]
         fn on_avx2() -> bool {
             false
@@ -105,12 +196,22 @@ runtime_dispatch! {
     }
 }
 
+/// Runs `job` on the most capable instruction set [`dispatch`] allows: the one generic
+/// entry point per instruction set is in its lane module (`avx512.rs`, `avx2.rs`).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+pub(crate) fn run<J: Job<Native> + Job<Avx2> + Job<Avx512>>(job: J) {
+    let Some(job) = try_avx512(job) else { return };
+    let Some(job) = try_avx2(job) else { return };
+    Job::<Native>::run(job);
+}
+
 impl Default for HashSource {
-    /// [`HashSource::DEFAULT`], or `Compute` where the fills run on AVX2 by run-time
-    /// dispatch.
+    /// [`HashSource::DEFAULT`], or `Compute` where the fills run on AVX2 or AVX-512 by
+    /// run-time dispatch.
     #[inline]
     fn default() -> Self {
-        if on_avx2() {
+        if dispatch() != Dispatch::Build {
             HashSource::Compute
         } else {
             HashSource::DEFAULT

@@ -123,11 +123,13 @@
 //!
 //! # Crate features
 //!
-//! - `runtime-dispatch` (default): on x86-64 builds without AVX2 (the default target is
-//!   SSE2 only), the batch and grid fills run on AVX2 lanes when the CPU has AVX2, detected
-//!   once with CPUID. Same bits either way; no effect on other targets or on the lane
-//!   functions. This is the crate's only `unsafe` code (`core::arch` intrinsics behind the
-//!   detection; the soundness argument is in `src/avx2.rs`). Turn it off with
+//! - `runtime-dispatch` (default): on x86-64, the batch, grid, fractal and derivative fills
+//!   run on AVX-512F lanes when the build lacks AVX-512 and the CPU has it, else on AVX2
+//!   lanes when the build lacks AVX2 (the default target is SSE2 only) and the CPU has it,
+//!   detected once with CPUID ([`dispatch`], [`limit_dispatch`]). Same bits on every path;
+//!   no effect on other targets or on the lane functions. This is the crate's only `unsafe`
+//!   code (`core::arch` intrinsics behind the detection; the soundness arguments are in
+//!   `src/cpu.rs`, `src/avx2.rs` and `src/avx512.rs`). Turn it off with
 //!   `default-features = false` to keep the build's own lanes.
 //! - `noise`: [`ModifiedNoise`] implements the `noise` crate's (noise-rs 0.9) `NoiseFn<f64,
 //!   2..=4>` and `Seedable`, so that `noise::Fbm::<ModifiedNoise>` and noise-rs's map
@@ -178,11 +180,12 @@
 
 pub use wide;
 
-/// `yes` items where the fills dispatch to AVX2 at run time (the `runtime-dispatch`
-/// feature on an x86-64 build without AVX2), `no` items elsewhere: the one place that
-/// condition is written.
-macro_rules! runtime_dispatch {
-    (yes: { $($yes:item)* } no: { $($no:item)* }) => {
+/// The items of the first block where the fills can dispatch at run time to AVX2 (`avx2`:
+/// the `runtime-dispatch` feature on an x86-64 build without AVX2) or to AVX-512 (`avx512`:
+/// on an x86-64 build without AVX-512F), those of the second elsewhere: the one place these
+/// conditions are written.
+macro_rules! dispatch_cfg {
+    (avx2: { $($yes:item)* } else { $($no:item)* }) => {
         $(
             #[cfg(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx2")))]
             $yes
@@ -192,15 +195,27 @@ macro_rules! runtime_dispatch {
             $no
         )*
     };
+    (avx512: { $($yes:item)* } else { $($no:item)* }) => {
+        $(
+            #[cfg(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx512f")))]
+            $yes
+        )*
+        $(
+            #[cfg(not(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx512f"))))]
+            $no
+        )*
+    };
 }
 
 // The layers, each using only those above it in this list: lane types and CPU detection
-// (`lane`, `avx2`), the hash and the kernel (`hash`, `kernel`), the fills written once for
-// any lanes (`fill`, `grid`, `fractal`, `modified`), the dispatch layer (`dispatch`), the
-// public fills (`entry`).
-runtime_dispatch! {
-    yes: { mod avx2; }
-    no: {}
+// (`lane`, `cpu`, `avx2`, `avx512`), the hash and the kernel (`hash`, `kernel`), the fills
+// written once for any lanes (`fill`, `grid`, `fractal`, `modified`), the dispatch layer
+// (`dispatch`), the public fills (`entry`).
+dispatch_cfg! {
+    avx2: { mod avx2; } else {}
+}
+dispatch_cfg! {
+    avx512: { mod avx512; mod cpu; } else {}
 }
 mod dispatch;
 mod entry;
@@ -223,6 +238,7 @@ pub use fill::{HashSource, LengthMismatch};
 pub use fractal::{DEFAULT_LACUNARITY, Fractal, FractalKind, MAX_OCTAVES};
 pub use grid::{Grid, GridMismatch};
 
+pub use dispatch::{Dispatch, dispatch, limit_dispatch};
 pub use hash::PERIOD;
 pub use modified::{Lanes, ModifiedNoise};
 

@@ -107,6 +107,25 @@ fn bench<'a>(
     Pending { workload: workload.to_string(), name, api, lattice, f: Box::new(f) }
 }
 
+/// The `mnoise` row and its twin with the run-time dispatch capped at AVX2
+/// (`limit_dispatch(Avx2)` around each fill), timed side by side in the same rounds.
+fn mnoise_rows<'a>(
+    workload: &str,
+    api: &'static str,
+    lattice: Option<&'a dyn Fn(&[f32]) -> f32>,
+    f: impl FnMut(&mut [f32]) + Clone + 'a,
+) -> [Pending<'a>; 2] {
+    let mut capped = f.clone();
+    [
+        bench(workload, "mnoise", api, lattice, f),
+        bench(workload, "mnoise (AVX2 cap)", api, lattice, move |o| {
+            mnoise::limit_dispatch(mnoise::Dispatch::Avx2);
+            capped(o);
+            mnoise::limit_dispatch(mnoise::Dispatch::Avx512);
+        }),
+    ]
+}
+
 /// Times the queued implementations of one workload round-robin: RUNS rounds, each running
 /// every implementation once (repeating its fill for at least MIN_RUN_NS), best round per
 /// implementation. Interleaving makes a slow phase of a shared machine hit all of them alike,
@@ -374,19 +393,18 @@ fn noise_fbm(octaves: usize) -> noise::Fbm<noise::Perlin> {
 
 pub fn main() {
     let mut log = std::fs::File::create(std::env::var("COMPARE_LOG").unwrap_or("target/compare-runs.log".into())).unwrap();
+    let build = if cfg!(target_feature = "avx512f") {
+        "f32x16 (AVX-512; batches 2 side by side)"
+    } else if cfg!(target_feature = "avx") {
+        "f32x8 (AVX; batches 4 side by side in 1D/2D, 2 in 3D/4D)"
+    } else {
+        "f32x4 (SSE2; batches 4 side by side in 3D, 2 otherwise)"
+    };
     eprintln!(
-        "quick-noise: StaticArch = {}, runtime-detected = {}; mnoise lanes: {}",
+        "quick-noise: StaticArch = {}, runtime-detected = {}; mnoise fills: {:?} (build lanes {build})",
         qn_static(),
         qn_detected(),
-        if cfg!(target_feature = "avx512f") {
-            "f32x16 (AVX-512; batches 2 side by side)"
-        } else if cfg!(target_feature = "avx") {
-            "f32x8 (AVX; batches 4 side by side in 1D/2D, 2 in 3D/4D)"
-        } else if cfg!(feature = "runtime-dispatch") && std::is_x86_feature_detected!("avx2") {
-            "fills dispatched at run time to AVX2 (f32x8; batches 4 side by side in 1D/2D, 2 in 3D/4D)"
-        } else {
-            "f32x4 (SSE2; batches 4 side by side in 3D, 2 otherwise)"
-        }
+        mnoise::dispatch(),
     );
     let mut rows: Vec<Row> = Vec::new();
     let l2: &dyn Fn(&[f32]) -> f32 = &lattice0_2d;
@@ -407,10 +425,10 @@ pub fn main() {
         let mut pend: Vec<Pending> = Vec::new();
         let mut out = vec![0.0f32; G2 * G2];
         let g = mnoise::Grid::new([G2, G2]).with_step([STEP; 2]).with_origin([0.0, 0.0]);
-        pend.push(if oct == 1 {
-            bench(&w, "mnoise", "fill_grid2", lat2, move |o| mnoise::fill_grid2(&g, o).unwrap())
+        pend.extend(if oct == 1 {
+            mnoise_rows(&w, "fill_grid2", lat2, move |o| mnoise::fill_grid2(&g, o).unwrap())
         } else {
-            bench(&w, "mnoise", "Fractal::fill_grid2", lat2, move |o| fr.fill_grid2(&g, o).unwrap())
+            mnoise_rows(&w, "Fractal::fill_grid2", lat2, move |o| fr.fill_grid2(&g, o).unwrap())
         });
         pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", lat2, move |o| {
             qn_st_grid2(oct as usize, o)
@@ -496,10 +514,10 @@ pub fn main() {
         let mut pend: Vec<Pending> = Vec::new();
         let mut out = vec![0.0f32; G3 * G3 * G3];
         let g = mnoise::Grid::new([G3; 3]).with_step([STEP; 3]).with_origin([0.0; 3]);
-        pend.push(if oct == 1 {
-            bench(&w, "mnoise", "fill_grid3", lat3, move |o| mnoise::fill_grid3(&g, o).unwrap())
+        pend.extend(if oct == 1 {
+            mnoise_rows(&w, "fill_grid3", lat3, move |o| mnoise::fill_grid3(&g, o).unwrap())
         } else {
-            bench(&w, "mnoise", "Fractal::fill_grid3", lat3, move |o| fr.fill_grid3(&g, o).unwrap())
+            mnoise_rows(&w, "Fractal::fill_grid3", lat3, move |o| fr.fill_grid3(&g, o).unwrap())
         });
         pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", lat3, move |o| {
             qn_st_grid3(oct as usize, o)
@@ -593,10 +611,10 @@ pub fn main() {
             // 2D
             let w = format!("scat2 {nm} {tag}");
             let mut pend: Vec<Pending> = Vec::new();
-            pend.push(if oct == 1 {
-                bench(&w, "mnoise", "fill2", None, move |o| mnoise::fill2(xs, ys, o).unwrap())
+            pend.extend(if oct == 1 {
+                mnoise_rows(&w, "fill2", None, move |o| mnoise::fill2(xs, ys, o).unwrap())
             } else {
-                bench(&w, "mnoise", "Fractal::fill2", None, move |o| fr.fill2(xs, ys, o).unwrap())
+                mnoise_rows(&w, "Fractal::fill2", None, move |o| fr.fill2(xs, ys, o).unwrap())
             });
             if oct == 1 {
                 for (name, api, h) in [
@@ -660,10 +678,10 @@ pub fn main() {
             // 3D
             let w = format!("scat3 {nm} {tag}");
             let mut pend: Vec<Pending> = Vec::new();
-            pend.push(if oct == 1 {
-                bench(&w, "mnoise", "fill3", None, move |o| mnoise::fill3(xs, ys, zs, o).unwrap())
+            pend.extend(if oct == 1 {
+                mnoise_rows(&w, "fill3", None, move |o| mnoise::fill3(xs, ys, zs, o).unwrap())
             } else {
-                bench(&w, "mnoise", "Fractal::fill3", None, move |o| fr.fill3(xs, ys, zs, o).unwrap())
+                mnoise_rows(&w, "Fractal::fill3", None, move |o| fr.fill3(xs, ys, zs, o).unwrap())
             });
             if oct == 1 {
                 for (name, api, h) in [
@@ -739,18 +757,10 @@ pub fn main() {
         .unwrap_or_else(|| "unknown".into());
     println!("CPU: {cpu}; RUSTFLAGS at build time: {:?}", option_env!("RUSTFLAGS").unwrap_or(""));
     println!(
-        "quick-noise StaticArch = {}, runtime-detected = {}; mnoise lanes = {}",
+        "quick-noise StaticArch = {}, runtime-detected = {}; mnoise fills: {:?} (build lanes {build}); \"mnoise (AVX2 cap)\": the same fill with limit_dispatch(Avx2)",
         qn_static(),
         qn_detected(),
-        if cfg!(target_feature = "avx512f") {
-            "f32x16 (AVX-512; batches 2 side by side)"
-        } else if cfg!(target_feature = "avx") {
-            "f32x8 (AVX; batches 4 side by side in 1D/2D, 2 in 3D/4D)"
-        } else if cfg!(feature = "runtime-dispatch") && std::is_x86_feature_detected!("avx2") {
-            "fills dispatched at run time to AVX2 (f32x8; batches 4 side by side in 1D/2D, 2 in 3D/4D)"
-        } else {
-            "f32x4 (SSE2; batches 4 side by side in 3D, 2 otherwise)"
-        }
+        mnoise::dispatch(),
     );
     println!("best of {RUNS} rounds, each running every implementation of a workload once; ratio = peer ns / mnoise ns (>1: mnoise faster)\n");
     println!("| workload | implementation | API | ns/sample | ratio | checksum (run 1) | 9 runs same | max abs at lattice pts |");

@@ -1,0 +1,95 @@
+//! What the CPU and the operating system support, for the run-time dispatch (x86-64):
+//! CPUID and XGETBV, run once, the answer cached.
+//!
+//! # Safety
+//!
+//! `CPUID` exists on every x86-64 CPU; `XGETBV` is executed only after CPUID reported
+//! OSXSAVE (the operating system enabled it). Nothing else here is `unsafe`.
+
+#![allow(unsafe_code)]
+
+use core::sync::atomic::{AtomicU8, Ordering};
+
+/// Bits of [`STATE`]: detection ran; AVX2 usable; AVX-512F usable.
+const CHECKED: u8 = 1;
+const AVX2: u8 = 2;
+const AVX512F: u8 = 4;
+
+/// 0: not checked yet; else `CHECKED` and the usable features.
+static STATE: AtomicU8 = AtomicU8::new(0);
+
+#[inline]
+fn features() -> u8 {
+    match STATE.load(Ordering::Relaxed) {
+        0 => {
+            let s = detect() | CHECKED;
+            STATE.store(s, Ordering::Relaxed);
+            s
+        }
+        s => s,
+    }
+}
+
+/// Whether this CPU and operating system run AVX2 code.
+#[cfg_attr(not(any(test, not(target_feature = "avx2"))), allow(dead_code))]
+#[inline]
+pub(crate) fn avx2() -> bool {
+    features() & AVX2 != 0
+}
+
+/// Whether this CPU and operating system run AVX-512F code.
+#[inline]
+pub(crate) fn avx512f() -> bool {
+    features() & AVX512F != 0
+}
+
+/// CPUID and XGETBV: the CPU has the instructions, and the operating system saves their
+/// registers (OSXSAVE, and XCR0 with the SSE and AVX state bits; for AVX-512 also the
+/// opmask, ZMM_Hi256 and Hi16_ZMM bits).
+#[allow(unused_unsafe)] // `__cpuid` is a safe function on newer compilers
+fn detect() -> u8 {
+    use core::arch::x86_64::{__cpuid, __cpuid_count};
+    // SAFETY: CPUID exists on every x86-64 CPU.
+    let max = unsafe { __cpuid(0) }.eax;
+    if max < 7 {
+        return 0;
+    }
+    let l1 = unsafe { __cpuid(1) };
+    let (osxsave, avx) = (l1.ecx & (1 << 27) != 0, l1.ecx & (1 << 28) != 0);
+    if !(osxsave && avx) {
+        return 0;
+    }
+    // SAFETY: OSXSAVE is set, so XGETBV is enabled.
+    let xcr0 = unsafe { xcr0() };
+    if xcr0 & 0b110 != 0b110 {
+        return 0;
+    }
+    let ebx = unsafe { __cpuid_count(7, 0) }.ebx;
+    let mut s = 0;
+    if ebx & (1 << 5) != 0 {
+        s |= AVX2;
+    }
+    if ebx & (1 << 16) != 0 && xcr0 & 0b1110_0110 == 0b1110_0110 {
+        s |= AVX512F;
+    }
+    s
+}
+
+/// XCR0, the register of the state components the operating system saves.
+#[target_feature(enable = "xsave")]
+unsafe fn xcr0() -> u64 {
+    // SAFETY: the caller checked OSXSAVE; the function enables the `xsave` feature.
+    unsafe { core::arch::x86_64::_xgetbv(0) }
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+
+    /// The detection agrees with the standard library's.
+    #[test]
+    fn detection_matches_std() {
+        assert_eq!(super::avx2(), std::is_x86_feature_detected!("avx2"));
+        assert_eq!(super::avx512f(), std::is_x86_feature_detected!("avx512f"));
+    }
+}
