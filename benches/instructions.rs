@@ -276,8 +276,9 @@ fn main() {
         let mut g = [0; 3].map(|_| vec![0.0f32; 1 << 18]);
         let n = measured(black_box(case), black_box(&p), &mut out, &mut g);
         println!(
-            "samples {n} checksum {}",
-            common::checksum(black_box(&out[..n]))
+            "samples {n} checksum {} fills {:?}",
+            common::checksum(black_box(&out[..n])),
+            mnoise::dispatch()
         );
         return;
     }
@@ -326,6 +327,12 @@ fn main() {
                      cannot run AVX-512 code, e.g. -C target-cpu=x86-64-v4):\n{err}"
                 )
             });
+        // Where the fills ran under valgrind (its emulated CPU has no AVX-512, so a
+        // default build's fills count on the AVX2 lanes).
+        let fills = stdout.split_whitespace().nth(5).unwrap_or("?");
         println!("| {case} | {:.1} |", collected / samples);
+        if Some(case) == CASES.last() {
+            println!("(fills dispatched to: {fills})");
+        }
     }
 }
