@@ -16,7 +16,7 @@
 //! exists only while code runs inside [`entry`], the `#[target_feature(enable = "avx2")]`
 //! function below. The types are private to this module; outside it they are named only
 //! as the lanes of the [`Avx2`] instruction set, and a [`Job`] on those lanes runs only
-//! through [`try_run`], which calls [`entry`] after `cpu::avx2()` returned `true`. Loads
+//! through `Dispatched::try_run`, which calls [`entry`] after `cpu::avx2()` returned `true`. Loads
 //! and stores go through `first_chunk`, so they stay in bounds.
 
 #![allow(unsafe_code)]
@@ -31,7 +31,7 @@ use core::arch::x86_64::{
 };
 use core::ops::{Add, Div, Mul, Sub};
 
-use crate::lane::{Isa, Job, Lane, Pair, SIGN};
+use crate::lane::{Dispatched, Isa, Job, Lane, Pair, SIGN};
 
 /// 8 `f32` lanes in one AVX register.
 #[derive(Clone, Copy)]
@@ -204,15 +204,21 @@ impl Isa for Avx2 {
     type Grid = F8;
 }
 
-/// Runs `job` on AVX2 if this CPU and operating system have it; gives it back if not.
-#[inline]
-pub(crate) fn try_run<J: Job<Avx2>>(job: J) -> Option<J> {
-    if !crate::cpu::avx2() {
-        return Some(job);
+impl Dispatched for Avx2 {
+    #[inline]
+    fn available() -> bool {
+        crate::cpu::avx2()
     }
-    // SAFETY: `cpu::avx2()` found AVX2 on this CPU and operating system.
-    unsafe { entry(job) };
-    None
+
+    #[inline]
+    fn try_run<J: Job<Avx2>>(job: J) -> Option<J> {
+        if !Self::available() {
+            return Some(job);
+        }
+        // SAFETY: `cpu::avx2()` found AVX2 on this CPU and operating system.
+        unsafe { entry(job) };
+        None
+    }
 }
 
 /// The one AVX2 entry point: the job's generic code, inlined here, compiled for AVX2.

@@ -17,7 +17,7 @@
 //! [`B16`] exists only while code runs inside [`entry`], the
 //! `#[target_feature(enable = "avx512f")]` function below. The types are private to this
 //! module; outside it they are named only as the lanes of the [`Avx512`] instruction set,
-//! and a [`Job`] on those lanes runs only through [`try_run`], which calls [`entry`] after
+//! and a [`Job`] on those lanes runs only through `Dispatched::try_run`, which calls [`entry`] after
 //! `cpu::avx512f()` returned `true`. Loads and stores go through `first_chunk`, so they
 //! stay in bounds.
 
@@ -33,7 +33,7 @@ use core::arch::x86_64::{
 };
 use core::ops::{Add, Div, Mul, Sub};
 
-use crate::lane::{Isa, Job, Lane, Pair, SIGN};
+use crate::lane::{Dispatched, Isa, Job, Lane, Pair, SIGN};
 
 /// 16 `f32` lanes in one AVX-512 register.
 #[derive(Clone, Copy)]
@@ -189,15 +189,21 @@ impl Isa for Avx512 {
     type Grid = F16;
 }
 
-/// Runs `job` on AVX-512 if this CPU and operating system have it; gives it back if not.
-#[inline]
-pub(crate) fn try_run<J: Job<Avx512>>(job: J) -> Option<J> {
-    if !crate::cpu::avx512f() {
-        return Some(job);
+impl Dispatched for Avx512 {
+    #[inline]
+    fn available() -> bool {
+        crate::cpu::avx512f()
     }
-    // SAFETY: `cpu::avx512f()` found AVX-512F on this CPU and operating system.
-    unsafe { entry(job) };
-    None
+
+    #[inline]
+    fn try_run<J: Job<Avx512>>(job: J) -> Option<J> {
+        if !Self::available() {
+            return Some(job);
+        }
+        // SAFETY: `cpu::avx512f()` found AVX-512F on this CPU and operating system.
+        unsafe { entry(job) };
+        None
+    }
 }
 
 /// The one AVX-512 entry point: the job's generic code, inlined here, compiled for

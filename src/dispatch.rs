@@ -16,7 +16,7 @@ use core::sync::atomic::{AtomicU8, Ordering};
 use crate::fill::HashSource;
 #[cfg(any(target_arch = "x86_64", target_arch = "x86"))]
 use crate::lane::Pair;
-use crate::lane::{Isa, Job, Widest};
+use crate::lane::{Dispatched, Isa, Job, Widest};
 
 /// The build's own lanes.
 pub(crate) enum Native {}
@@ -116,9 +116,9 @@ pub fn limit_dispatch(max: Dispatch) -> Dispatch {
 #[inline]
 #[must_use]
 pub fn dispatch() -> Dispatch {
-    if allowed(Dispatch::Avx512) && on_avx512() {
+    if allowed(Dispatch::Avx512) && Avx512::available() {
         Dispatch::Avx512
-    } else if allowed(Dispatch::Avx2) && on_avx2() {
+    } else if allowed(Dispatch::Avx2) && Avx2::available() {
         Dispatch::Avx2
     } else {
         Dispatch::Build
@@ -133,66 +133,43 @@ fn allowed(d: Dispatch) -> bool {
 dispatch_cfg! {
     avx512: {
         pub(crate) use crate::avx512::Avx512;
-
-        /// Runs `job` on AVX-512 if allowed and available; gives it back if not.
-        #[cfg_attr(not(debug_assertions), inline(always))]
-        #[cfg_attr(debug_assertions, inline)]
-        fn try_avx512<J: Job<Avx512>>(job: J) -> Option<J> {
-            if allowed(Dispatch::Avx512) { crate::avx512::try_run(job) } else { Some(job) }
-        }
-
-        /// Whether the CPU runs AVX-512F code.
-        #[inline]
-        fn on_avx512() -> bool {
-            crate::cpu::avx512f()
-        }
     } else {
         /// No AVX-512 dispatch in this build: another name for the build's lanes.
         pub(crate) type Avx512 = Native;
-
-        #[cfg_attr(not(debug_assertions), inline(always))]
-        #[cfg_attr(debug_assertions, inline)]
-        fn try_avx512<J>(job: J) -> Option<J> {
-            Some(job)
-        }
-
-        #[inline]
-        fn on_avx512() -> bool {
-            false
-        }
     }
 }
 
 dispatch_cfg! {
     avx2: {
         pub(crate) use crate::avx2::Avx2;
-
-        /// Runs `job` on AVX2 if allowed and available; gives it back if not.
-        #[cfg_attr(not(debug_assertions), inline(always))]
-        #[cfg_attr(debug_assertions, inline)]
-        fn try_avx2<J: Job<Avx2>>(job: J) -> Option<J> {
-            if allowed(Dispatch::Avx2) { crate::avx2::try_run(job) } else { Some(job) }
-        }
-
-        /// Whether the CPU runs AVX2 code.
-        #[inline]
-        fn on_avx2() -> bool {
-            crate::cpu::avx2()
-        }
     } else {
         /// No AVX2 dispatch in this build: another name for the build's lanes.
         pub(crate) type Avx2 = Native;
+    }
+}
 
-        #[cfg_attr(not(debug_assertions), inline(always))]
-        #[cfg_attr(debug_assertions, inline)]
-        fn try_avx2<J>(job: J) -> Option<J> {
-            Some(job)
-        }
+/// The build's own lanes, as the stand-in for an instruction set the build cannot
+/// dispatch to: never available.
+impl Dispatched for Native {
+    #[inline]
+    fn available() -> bool {
+        false
+    }
 
-        #[inline]
-        fn on_avx2() -> bool {
-            false
-        }
+    #[inline]
+    fn try_run<J: Job<Native>>(job: J) -> Option<J> {
+        Some(job)
+    }
+}
+
+/// Runs `job` on `I` if the cap allows `level` and the CPU has it; gives it back if not.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn try_on<I: Dispatched, J: Job<I>>(level: Dispatch, job: J) -> Option<J> {
+    if allowed(level) {
+        I::try_run(job)
+    } else {
+        Some(job)
     }
 }
 
@@ -201,8 +178,12 @@ dispatch_cfg! {
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 pub(crate) fn run<J: Job<Native> + Job<Avx2> + Job<Avx512>>(job: J) {
-    let Some(job) = try_avx512(job) else { return };
-    let Some(job) = try_avx2(job) else { return };
+    let Some(job) = try_on::<Avx512, J>(Dispatch::Avx512, job) else {
+        return;
+    };
+    let Some(job) = try_on::<Avx2, J>(Dispatch::Avx2, job) else {
+        return;
+    };
     Job::<Native>::run(job);
 }
 

@@ -281,6 +281,16 @@ batch! {
     1, 1 => D1; 2, 2 => D2; 3, 3 => D3; 4, 4 => D4;
 }
 
+/// An instruction set the fills may be dispatched to at run time: its lane module
+/// implements it (the build's own lanes implement it as never available, for builds that
+/// cannot dispatch).
+pub(crate) trait Dispatched: Isa + Sized {
+    /// Whether this CPU and operating system run its code.
+    fn available() -> bool;
+    /// Runs `job` on these lanes if they are available; gives it back if not.
+    fn try_run<J: Job<Self>>(job: J) -> Option<J>;
+}
+
 /// A fill ready to run, on the lanes of instruction set `I`. The dispatch layer runs it on
 /// one instruction set (inside a `#[target_feature]` function for a dispatched one); the
 /// fill's code is the same generic code for all of them.
