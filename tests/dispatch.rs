@@ -16,16 +16,7 @@ use mnoise::{Dispatch, Fractal, FractalKind, Grid, HashSource};
 /// The fuzz targets' fill check (batches, gradients, grids, tiles, seeds) on a fixed stream.
 fn noise_fills(rng: &mut Rng) {
     for round in 0..120 {
-        let len = 16 + (round % 7) * 40;
-        let mut bytes = Vec::with_capacity(len * 4);
-        for i in 0..len {
-            let v = if i % 5 == 0 {
-                rng.next_u64() as u32
-            } else {
-                rng.coord().to_bits()
-            };
-            bytes.extend_from_slice(&v.to_le_bytes());
-        }
+        let bytes = fill_bytes(rng, round);
         props::fuzz_fills(&bytes);
     }
 }

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{Rng, props};
+use common::{Rng, fill_bytes, props};
 
 #[test]
 fn points_every_dimension() {
@@ -21,18 +21,7 @@ fn points_every_dimension() {
 fn fills_and_tiles() {
     let mut rng = Rng(0xF1115);
     for round in 0..300 {
-        let len = 16 + (round % 7) * 40;
-        let mut bytes = Vec::with_capacity(len * 4);
-        for i in 0..len {
-            // Mostly ordinary coordinates, some arbitrary bit patterns; control words stay
-            // random.
-            let v = if i % 5 == 0 {
-                rng.next_u64() as u32
-            } else {
-                rng.coord().to_bits()
-            };
-            bytes.extend_from_slice(&v.to_le_bytes());
-        }
+        let bytes = fill_bytes(&mut rng, round);
         props::fuzz_fills(&bytes);
     }
 }

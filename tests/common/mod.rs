@@ -23,6 +23,23 @@ pub fn random_and_edge_points(rng: &mut Rng, n: usize, dim: usize) -> Vec<Point>
     pts
 }
 
+/// The input of `props::fuzz_fills` for round `round` of a fixed stream: `16 + (round % 7) *
+/// 40` words, mostly ordinary coordinates, every fifth an arbitrary bit pattern (the
+/// control words stay random).
+pub fn fill_bytes(rng: &mut Rng, round: usize) -> Vec<u8> {
+    let len = 16 + (round % 7) * 40;
+    let mut bytes = Vec::with_capacity(len * 4);
+    for i in 0..len {
+        let v = if i % 5 == 0 {
+            rng.next_u64() as u32
+        } else {
+            rng.coord().to_bits()
+        };
+        bytes.extend_from_slice(&v.to_le_bytes());
+    }
+    bytes
+}
+
 /// A `Fractal`'s per-point paths of dimension `dim`, by lane type.
 pub mod fractal {
     use mnoise::Fractal;
