@@ -31,7 +31,7 @@ use core::arch::x86_64::{
 };
 use core::ops::{Add, Div, Mul, Sub};
 
-use crate::lane::{Dispatched, Isa, Job, Lane, Pair, SIGN};
+use crate::lane::{Dispatched, FloatHash, Isa, Job, Lane, Pair, SIGN};
 
 /// 8 `f32` lanes in one AVX register.
 #[derive(Clone, Copy)]
@@ -89,6 +89,7 @@ fn splat_u(v: u32) -> __m256i {
 // use arrays of exactly 8 elements.
 impl Lane for F8 {
     type Bits = B8;
+    type Hash = FloatHash<F8>;
 
     #[inline(always)]
     fn splat(v: f32) -> Self {

@@ -1,58 +1,102 @@
-//! AVX-512 lanes for the run-time dispatch of x86-64 builds compiled without AVX-512 (the
-//! default target, and `x86-64-v3`): the lane type and the one
-//! `#[target_feature(enable = "avx512f")]` entry point that runs any fill ([`Job`]) on
-//! them. The dispatch layer (`dispatch.rs`) decides when.
+//! AVX-512 lanes for the run-time dispatch of x86-64 builds: the lane type, two ways of
+//! computing the hash on it, and one entry point per instruction set that runs any fill
+//! ([`Job`]) on them. The dispatch layer (`dispatch.rs`) decides when.
 //!
 //! [`F16`] implements [`Lane`] with AVX-512F intrinsics, each the 16-lane form of the
 //! operation the AVX2 lanes (`avx2.rs`) use: `vrndscaleps` with round-down for floor (the
 //! IEEE floor, as `vroundps`), ordered compares into a mask register and a masked blend
 //! for `select`, `vcvttps2dq`, plain `+ - * /`, integer shifts and bit operations. So its
 //! bits are those of every other path; the tests check them on every machine that has
-//! AVX-512F.
+//! AVX-512F. Its marker `K` picks the hash domain:
+//!
+//! - `F16<Float>` (instruction set [`Avx512`], for builds without AVX-512F: the default
+//!   target and `x86-64-v3`): the `f32` hash chain of every other path;
+//! - `F16<Vbmi>` (instruction set [`Avx512Vbmi`], for builds without VBMI, also
+//!   `x86-64-v4`): [`H16`], the hash in `i32` lanes with `P` read from a 128-byte table
+//!   held in two registers by one `vpermi2b` per step, the "lookup that needs no memory".
+//!   Exact by construction (the table holds `P`), and tested on every argument.
 //!
 //! # Safety
 //!
-//! The intrinsics are `unsafe` to call where AVX-512F is not known to be present. The
-//! invariant that makes every `unsafe` block here sound: a value of type [`F16`] or
-//! [`B16`] exists only while code runs inside [`entry`], the
-//! `#[target_feature(enable = "avx512f")]` function below. The types are private to this
-//! module; outside it they are named only as the lanes of the [`Avx512`] instruction set,
-//! and a [`Job`] on those lanes runs only through `Dispatched::try_run`, which calls [`entry`] after
-//! `cpu::avx512f()` returned `true`. Loads and stores go through `first_chunk`, so they
-//! stay in bounds.
+//! The intrinsics are `unsafe` to call where their features are not known to be present.
+//! The invariant that makes every `unsafe` block here sound: a value of type `F16<Float>`
+//! exists only while code runs inside `entry_f`, the `#[target_feature(enable =
+//! "avx512f")]` entry of [`Avx512`], and a value of type `F16<Vbmi>` or [`H16`] only inside
+//! `entry_vbmi`, the `#[target_feature(enable = "avx512f,avx512bw,avx512vbmi")]` entry of
+//! [`Avx512Vbmi`]; [`B16`] values exist only inside one of the two. `F16`'s own methods use
+//! AVX-512F only (present in both entries); the one VBMI intrinsic is in `H16`'s methods.
+//! The types are private to this module; outside it they are named only as the lanes of
+//! the two instruction sets, and a [`Job`] on those lanes runs only through
+//! `Dispatched::try_run`, which calls the entry after `cpu::avx512f()` (or
+//! `cpu::avx512vbmi()`, which checks F, BW and VBMI and the operating system's register
+//! state) returned `true`. Loads and stores go through `first_chunk` or read the 128-byte
+//! table in two 64-byte halves, so they stay in bounds.
 
 #![allow(unsafe_code)]
 
 use core::arch::x86_64::{
     __m512, __m512i, _CMP_GE_OQ, _CMP_LE_OQ, _CMP_LT_OQ, _MM_FROUND_NO_EXC,
-    _MM_FROUND_TO_NEG_INF, _mm_cvtsi32_si128, _mm512_add_ps, _mm512_and_si512,
+    _MM_FROUND_TO_NEG_INF, _mm_cvtsi32_si128, _mm512_add_epi32, _mm512_add_ps, _mm512_permutex2var_epi8, _mm512_and_si512,
     _mm512_castps_si512, _mm512_castsi512_ps, _mm512_cmp_ps_mask, _mm512_cvttps_epi32,
     _mm512_div_ps, _mm512_loadu_epi32, _mm512_loadu_ps, _mm512_mask_blend_ps, _mm512_mul_ps,
     _mm512_or_si512, _mm512_roundscale_ps, _mm512_set1_epi32, _mm512_set1_ps, _mm512_sll_epi32,
     _mm512_srl_epi32, _mm512_storeu_epi32, _mm512_storeu_ps, _mm512_sub_ps, _mm512_xor_si512,
 };
+use core::marker::PhantomData;
 use core::ops::{Add, Div, Mul, Sub};
 
-use crate::lane::{Dispatched, Isa, Job, Lane, Pair, SIGN};
+use crate::lane::{Dispatched, HashLanes, Isa, Job, Lane, Pair, SIGN};
 
 /// 16 `f32` lanes in one AVX-512 register.
 #[derive(Clone, Copy)]
-pub(crate) struct F16(__m512);
+pub(crate) struct F16<K>(__m512, PhantomData<K>);
 
 /// 16 `u32` lanes in one AVX-512 register.
 #[derive(Clone, Copy)]
 pub(crate) struct B16(__m512i);
 
+/// How [`F16`] lanes compute the lattice hash: a marker type, one per instruction set.
+pub(crate) trait Kind: Copy + 'static {
+    type Hash: HashLanes<F16<Self>>;
+}
+
+dispatch_cfg! {
+    avx512: {
+        /// AVX-512F: the hash in the `f32` lanes (the same arithmetic as every other path).
+        #[derive(Clone, Copy)]
+        pub(crate) enum Float {}
+
+        impl Kind for Float {
+            type Hash = crate::lane::FloatHash<F16<Float>>;
+        }
+    } else {}
+}
+
+/// AVX-512 VBMI: the hash in `i32` lanes, `P` read from a register table ([`H16`]).
+#[derive(Clone, Copy)]
+pub(crate) enum Vbmi {}
+
+impl Kind for Vbmi {
+    type Hash = H16;
+}
+
+impl<K> F16<K> {
+    #[inline(always)]
+    fn new(v: __m512) -> Self {
+        F16(v, PhantomData)
+    }
+}
+
 /// `F16` from a binary intrinsic.
 macro_rules! binop {
     ($tr:ident, $f:ident, $intr:ident) => {
-        impl $tr for F16 {
+        impl<K: Kind> $tr for F16<K> {
             type Output = Self;
             #[inline(always)]
             fn $f(self, o: Self) -> Self {
                 // SAFETY: see the module docs (F16 exists only inside the AVX-512 entry).
                 // `vdivps` is IEEE division, correctly rounded, as on every other path.
-                F16(unsafe { $intr(self.0, o.0) })
+                F16::new(unsafe { $intr(self.0, o.0) })
             }
         }
     };
@@ -71,29 +115,30 @@ fn splat_u(v: u32) -> __m512i {
 // SAFETY, for every `unsafe` block in this impl: see the module docs (the receiver or the
 // result is an F16/B16, so the code runs inside the AVX-512 entry); pointer loads and
 // stores use arrays of exactly 16 elements.
-impl Lane for F16 {
+impl<K: Kind> Lane for F16<K> {
     type Bits = B16;
+    type Hash = K::Hash;
 
     #[inline(always)]
     fn splat(v: f32) -> Self {
-        F16(unsafe { _mm512_set1_ps(v) })
+        F16::new(unsafe { _mm512_set1_ps(v) })
     }
     #[inline(always)]
     fn floor(self) -> Self {
         const DOWN: i32 = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
-        F16(unsafe { _mm512_roundscale_ps::<DOWN>(self.0) })
+        F16::new(unsafe { _mm512_roundscale_ps::<DOWN>(self.0) })
     }
     #[inline(always)]
     fn select_lt(a: Self, b: Self, t: Self, f: Self) -> Self {
-        F16(unsafe { _mm512_mask_blend_ps(_mm512_cmp_ps_mask::<_CMP_LT_OQ>(a.0, b.0), f.0, t.0) })
+        F16::new(unsafe { _mm512_mask_blend_ps(_mm512_cmp_ps_mask::<_CMP_LT_OQ>(a.0, b.0), f.0, t.0) })
     }
     #[inline(always)]
     fn select_le(a: Self, b: Self, t: Self, f: Self) -> Self {
-        F16(unsafe { _mm512_mask_blend_ps(_mm512_cmp_ps_mask::<_CMP_LE_OQ>(a.0, b.0), f.0, t.0) })
+        F16::new(unsafe { _mm512_mask_blend_ps(_mm512_cmp_ps_mask::<_CMP_LE_OQ>(a.0, b.0), f.0, t.0) })
     }
     #[inline(always)]
     fn select_ge(a: Self, b: Self, t: Self, f: Self) -> Self {
-        F16(unsafe { _mm512_mask_blend_ps(_mm512_cmp_ps_mask::<_CMP_GE_OQ>(a.0, b.0), f.0, t.0) })
+        F16::new(unsafe { _mm512_mask_blend_ps(_mm512_cmp_ps_mask::<_CMP_GE_OQ>(a.0, b.0), f.0, t.0) })
     }
     #[inline(always)]
     fn to_bits(self) -> B16 {
@@ -101,7 +146,7 @@ impl Lane for F16 {
     }
     #[inline(always)]
     fn flip(self, sign: B16) -> Self {
-        F16(unsafe { _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(self.0), sign.0)) })
+        F16::new(unsafe { _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(self.0), sign.0)) })
     }
     #[inline(always)]
     fn bit_to_sign(b: B16, bit: u32) -> B16 {
@@ -123,7 +168,7 @@ impl Lane for F16 {
                 splat_u(mask),
             );
             let f = _mm512_castsi512_ps(_mm512_or_si512(v, splat_u(TWO23.to_bits())));
-            F16(_mm512_sub_ps(f, _mm512_set1_ps(TWO23)))
+            F16::new(_mm512_sub_ps(f, _mm512_set1_ps(TWO23)))
         }
     }
     #[inline(always)]
@@ -139,7 +184,7 @@ impl Lane for F16 {
     #[inline(always)]
     fn load(s: &[f32]) -> Self {
         match s.first_chunk::<16>() {
-            Some(a) => F16(unsafe { _mm512_loadu_ps(a.as_ptr()) }),
+            Some(a) => F16::new(unsafe { _mm512_loadu_ps(a.as_ptr()) }),
             None => Self::splat(0.0),
         }
     }
@@ -164,51 +209,178 @@ impl Lane for F16 {
     }
     #[inline(always)]
     fn from_bits(b: B16) -> Self {
-        F16(unsafe { _mm512_castsi512_ps(b.0) })
+        F16::new(unsafe { _mm512_castsi512_ps(b.0) })
     }
     #[inline(always)]
     fn abs(self) -> Self {
-        F16(unsafe { _mm512_castsi512_ps(_mm512_and_si512(_mm512_castps_si512(self.0), splat_u(!SIGN))) })
+        F16::new(unsafe { _mm512_castsi512_ps(_mm512_and_si512(_mm512_castps_si512(self.0), splat_u(!SIGN))) })
     }
 }
 
-/// The AVX-512 instruction set: its lanes are those of a `-C target-cpu=x86-64-v4` build
-/// (two vectors side by side in the batch fills, one for the 4D fills with a gradient and
-/// for the grids; see the native choice in `dispatch.rs`).
-pub(crate) enum Avx512 {}
-
-impl Isa for Avx512 {
-    type V1 = Pair<F16>;
-    type V2 = Pair<F16>;
-    type V3 = Pair<F16>;
-    type V4 = Pair<F16>;
-    type D1 = Pair<F16>;
-    type D2 = Pair<F16>;
-    type D3 = Pair<F16>;
-    type D4 = F16;
-    type Grid = F16;
-}
-
-impl Dispatched for Avx512 {
-    #[inline]
-    fn available() -> bool {
-        crate::cpu::avx512f()
+/// `P(v)` for `v` in `0..128`, the register table of [`H16`].
+static P_BYTES: [u8; 128] = {
+    let mut t = [0u8; 128];
+    let mut v = 0;
+    while v < 128 {
+        t[v] = crate::hash::perm(v as u32) as u8;
+        v += 1;
     }
+    t
+};
 
-    #[inline]
-    fn try_run<J: Job<Avx512>>(job: J) -> Option<J> {
-        if !Self::available() {
-            return Some(job);
+/// The hash in 16 `i32` lanes, `P` read from a 128-byte table held in two registers
+/// (`vpermi2b`, AVX-512 VBMI).
+#[derive(Clone, Copy)]
+pub(crate) struct H16(__m512i);
+
+impl HashLanes<F16<Vbmi>> for H16 {
+    #[inline(always)]
+    fn index(i: F16<Vbmi>) -> Self {
+        H16(unsafe { _mm512_cvttps_epi32(i.0) })
+    }
+    #[inline(always)]
+    fn zero() -> Self {
+        H16(splat_u(0))
+    }
+    #[inline(always)]
+    fn step(i: Self, o: u32, h: Self) -> Self {
+        unsafe {
+            let v = _mm512_add_epi32(_mm512_add_epi32(i.0, splat_u(o)), h.0);
+            let lo = _mm512_loadu_epi32(P_BYTES.as_ptr().cast());
+            let hi = _mm512_loadu_epi32(P_BYTES[64..].as_ptr().cast());
+            H16(_mm512_permutex2var_epi8(lo, v, hi))
         }
-        // SAFETY: `cpu::avx512f()` found AVX-512F on this CPU and operating system.
-        unsafe { entry(job) };
-        None
+    }
+    #[inline(always)]
+    fn bits(self) -> B16 {
+        B16(self.0)
     }
 }
 
-/// The one AVX-512 entry point: the job's generic code, inlined here, compiled for
-/// AVX-512F.
-#[target_feature(enable = "avx512f")]
-fn entry<J: Job<Avx512>>(job: J) {
-    job.run();
+/// Defines an AVX-512 instruction set: its lanes are those of a `-C target-cpu=x86-64-v4`
+/// build (two vectors side by side in the batch fills, one for the 4D fills with a gradient
+/// and for the grids; see the native choice in `dispatch.rs`), on `F16<$kind>`; its one entry
+/// point, compiled for `$features`; and its dispatch, behind `$detect`.
+macro_rules! avx512_isa {
+    ($(#[$doc:meta])* $isa:ident, $kind:ident, $entry:ident, $detect:path, $features:literal) => {
+        $(#[$doc])*
+        pub(crate) enum $isa {}
+
+        impl Isa for $isa {
+            type V1 = Pair<F16<$kind>>;
+            type V2 = Pair<F16<$kind>>;
+            type V3 = Pair<F16<$kind>>;
+            type V4 = Pair<F16<$kind>>;
+            type D1 = Pair<F16<$kind>>;
+            type D2 = Pair<F16<$kind>>;
+            type D3 = Pair<F16<$kind>>;
+            type D4 = F16<$kind>;
+            type Grid = F16<$kind>;
+        }
+
+        impl Dispatched for $isa {
+            #[inline]
+            fn available() -> bool {
+                $detect()
+            }
+
+            #[inline]
+            fn try_run<J: Job<$isa>>(job: J) -> Option<J> {
+                if !Self::available() {
+                    return Some(job);
+                }
+                // SAFETY: the detection found the entry's features on this CPU and
+                // operating system.
+                unsafe { $entry(job) };
+                None
+            }
+        }
+
+        /// The instruction set's one entry point: the job's generic code, inlined here,
+        /// compiled for its features.
+        #[target_feature(enable = $features)]
+        fn $entry<J: Job<$isa>>(job: J) {
+            job.run();
+        }
+    };
+}
+
+dispatch_cfg! {
+    avx512: {
+        avx512_isa!(
+            /// AVX-512F, the hash in `f32` lanes: for x86-64 builds without AVX-512.
+            Avx512, Float, entry_f, crate::cpu::avx512f, "avx512f"
+        );
+    } else {}
+}
+
+avx512_isa!(
+    /// AVX-512 with VBMI, the hash from a register table ([`H16`]): for x86-64 builds
+    /// without VBMI (also `x86-64-v4`, which has AVX-512F but not VBMI).
+    Avx512Vbmi, Vbmi, entry_vbmi, crate::cpu::avx512vbmi, "avx512f,avx512bw,avx512vbmi"
+);
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::{Avx512Vbmi, F16, H16, Vbmi};
+    use crate::lane::{Dispatched, HashLanes, Job, Lane};
+
+    /// Runs every chain step the kernel can ask for inside the VBMI entry: `(i, o, h)` for
+    /// `i, h` in `0..=60`, `o` in `{0, 1}`, with `i` across the 16 lanes (and the lanes
+    /// past 60 repeating lane 0), storing the hash bits.
+    struct AllSteps<'a>(&'a mut std::vec::Vec<[u32; 16]>);
+
+    impl Job<Avx512Vbmi> for AllSteps<'_> {
+        fn run(self) {
+            for base in (0..=60u32).step_by(16) {
+                let i: [f32; 16] = core::array::from_fn(|k| {
+                    let v = base + k as u32;
+                    if v <= 60 { v as f32 } else { base as f32 }
+                });
+                let ix = H16::index(F16::<Vbmi>::load(&i));
+                for o in 0..=1 {
+                    let mut b = [0u32; 16];
+                    <F16<Vbmi>>::store_bits(H16::step(ix, o, H16::zero()).bits(), &mut b);
+                    self.0.push(b);
+                    for h in 0..=60 {
+                        let hx = H16::index(F16::<Vbmi>::splat(h as f32));
+                        <F16<Vbmi>>::store_bits(H16::step(ix, o, hx).bits(), &mut b);
+                        self.0.push(b);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The register-table hash gives exactly `P(i + o + h)` (all bits, not only the low
+    /// six) for every argument, where the CPU has VBMI; with
+    /// `MNOISE_REQUIRE_DISPATCH=avx512vbmi` (CI on such a CPU) it fails where it cannot run.
+    #[test]
+    fn register_table_hash_every_argument() {
+        let mut got = std::vec::Vec::new();
+        if Avx512Vbmi::try_run(AllSteps(&mut got)).is_some() {
+            assert_ne!(
+                std::env::var("MNOISE_REQUIRE_DISPATCH").as_deref(),
+                Ok("avx512vbmi"),
+                "VBMI required but this CPU does not run it"
+            );
+            std::eprintln!("no AVX-512 VBMI on this CPU: the register-table hash not tested");
+            return;
+        }
+        let mut rows = got.into_iter();
+        for base in (0..=60u32).step_by(16) {
+            for o in 0..=1u32 {
+                for h in [None].into_iter().chain((0..=60u32).map(Some)) {
+                    let row = rows.next().unwrap();
+                    for (k, &b) in row.iter().enumerate() {
+                        let i = if base + k as u32 <= 60 { base + k as u32 } else { base };
+                        let want = crate::hash::perm(i + o + h.unwrap_or(0));
+                        assert_eq!(b, want, "P({i} + {o} + {h:?})");
+                    }
+                }
+            }
+        }
+        assert!(rows.next().is_none());
+    }
 }

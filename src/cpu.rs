@@ -10,10 +10,12 @@
 
 use core::sync::atomic::{AtomicU8, Ordering};
 
-/// Bits of [`STATE`]: detection ran; AVX2 usable; AVX-512F usable.
+/// Bits of [`STATE`]: detection ran; AVX2 usable; AVX-512F usable; AVX-512F, BW and VBMI
+/// usable.
 const CHECKED: u8 = 1;
 const AVX2: u8 = 2;
 const AVX512F: u8 = 4;
+const AVX512VBMI: u8 = 8;
 
 /// 0: not checked yet; else `CHECKED` and the usable features.
 static STATE: AtomicU8 = AtomicU8::new(0);
@@ -38,9 +40,16 @@ pub(crate) fn avx2() -> bool {
 }
 
 /// Whether this CPU and operating system run AVX-512F code.
+#[cfg_attr(not(any(test, not(target_feature = "avx512f"))), allow(dead_code))]
 #[inline]
 pub(crate) fn avx512f() -> bool {
     features() & AVX512F != 0
+}
+
+/// Whether this CPU and operating system run AVX-512F, AVX-512BW and AVX-512 VBMI code.
+#[inline]
+pub(crate) fn avx512vbmi() -> bool {
+    features() & AVX512VBMI != 0
 }
 
 /// CPUID and XGETBV: the CPU has the instructions, and the operating system saves their
@@ -64,13 +73,18 @@ fn detect() -> u8 {
     if xcr0 & 0b110 != 0b110 {
         return 0;
     }
-    let ebx = unsafe { __cpuid_count(7, 0) }.ebx;
+    let l7 = unsafe { __cpuid_count(7, 0) };
     let mut s = 0;
-    if ebx & (1 << 5) != 0 {
+    if l7.ebx & (1 << 5) != 0 {
         s |= AVX2;
     }
-    if ebx & (1 << 16) != 0 && xcr0 & 0b1110_0110 == 0b1110_0110 {
+    if l7.ebx & (1 << 16) != 0 && xcr0 & 0b1110_0110 == 0b1110_0110 {
         s |= AVX512F;
+        // AVX512BW is EBX bit 30, AVX512_VBMI is ECX bit 1 (the `avx512vbmi` target
+        // feature implies `avx512bw`, so the entry may use both).
+        if l7.ebx & (1 << 30) != 0 && l7.ecx & (1 << 1) != 0 {
+            s |= AVX512VBMI;
+        }
     }
     s
 }
@@ -91,5 +105,11 @@ mod tests {
     fn detection_matches_std() {
         assert_eq!(super::avx2(), std::is_x86_feature_detected!("avx2"));
         assert_eq!(super::avx512f(), std::is_x86_feature_detected!("avx512f"));
+        assert_eq!(
+            super::avx512vbmi(),
+            std::is_x86_feature_detected!("avx512f")
+                && std::is_x86_feature_detected!("avx512bw")
+                && std::is_x86_feature_detected!("avx512vbmi")
+        );
     }
 }

@@ -5,9 +5,11 @@
 //! call [`run`].
 //!
 //! The instruction sets: [`Native`], the build's own lanes (`wide`, whose backend is fixed
-//! when it is compiled), and, with the `runtime-dispatch` feature on x86-64, [`Avx512`]
-//! (the lanes of `avx512.rs`, for builds without AVX-512) and [`Avx2`] (the lanes of
-//! `avx2.rs`, for builds without AVX2), each chosen once the CPU was found to have it.
+//! when it is compiled), and, with the `runtime-dispatch` feature on x86-64,
+//! [`Avx512Vbmi`] (the lanes of `avx512.rs` with the hash from a register table, for
+//! builds without VBMI), [`Avx512`] (the same lanes with the hash in `f32`, for builds
+//! without AVX-512) and [`Avx2`] (the lanes of `avx2.rs`, for builds without AVX2), each
+//! chosen once the CPU was found to have it.
 //! Where a build cannot dispatch to one, its name is another name for `Native`, so that a
 //! fill's bounds are the same on every build.
 
@@ -73,8 +75,10 @@ impl Isa for Native {
 /// Where the fills run: the build's own lanes, or lanes chosen at run time.
 ///
 /// With the `runtime-dispatch` feature (on by default), an x86-64 build runs the batch and
-/// grid fills on AVX-512F lanes when the build lacks AVX-512 and the CPU has it, else on
-/// AVX2 lanes when the build lacks AVX2 and the CPU has it, else on the build's own lanes.
+/// grid fills on AVX-512 lanes with the hash read from a register table (VBMI's
+/// `vpermi2b`) when the build lacks VBMI and the CPU has it, else on AVX-512F lanes when
+/// the build lacks AVX-512 and the CPU has it, else on AVX2 lanes when the build lacks AVX2
+/// and the CPU has it, else on the build's own lanes.
 /// Every path gives the same bits (the tests check each one); only the speed differs.
 /// [`limit_dispatch`] caps the choice, for benchmarks and for testing each path on one
 /// machine. The lane functions (`noise3_x8`, ...) always use the build's own lanes.
@@ -85,13 +89,17 @@ pub enum Dispatch {
     Build,
     /// AVX2 lanes, chosen at run time (an x86-64 build without AVX2 on an AVX2 CPU).
     Avx2,
-    /// AVX-512F lanes, chosen at run time (an x86-64 build without AVX-512 on an
-    /// AVX-512F CPU).
+    /// AVX-512F lanes, the hash computed in `f32` as on the other paths, chosen at run time
+    /// (an x86-64 build without AVX-512 on an AVX-512F CPU).
     Avx512,
+    /// AVX-512 lanes with the hash `P` read from a 128-byte table held in two registers
+    /// (`vpermi2b`: AVX-512F, BW and VBMI), chosen at run time (an x86-64 build without
+    /// VBMI, also `x86-64-v4`, on a CPU with them: Ice Lake and later, Zen 4 and later).
+    Avx512Vbmi,
 }
 
 /// The cap set by [`limit_dispatch`], as `Dispatch as u8`.
-static LIMIT: AtomicU8 = AtomicU8::new(Dispatch::Avx512 as u8);
+static LIMIT: AtomicU8 = AtomicU8::new(Dispatch::Avx512Vbmi as u8);
 
 /// Caps the run-time dispatch at `max` for every later fill, in every thread
 /// (`Dispatch::Build`: no run-time dispatch). The values do not change, only the speed: a
@@ -102,7 +110,7 @@ static LIMIT: AtomicU8 = AtomicU8::new(Dispatch::Avx512 as u8);
 /// use mnoise::Dispatch;
 /// let before = mnoise::dispatch();
 /// assert_eq!(mnoise::limit_dispatch(Dispatch::Build), Dispatch::Build);
-/// mnoise::limit_dispatch(Dispatch::Avx512); // the default: no cap
+/// mnoise::limit_dispatch(Dispatch::Avx512Vbmi); // the default: no cap
 /// assert_eq!(mnoise::dispatch(), before);
 /// ```
 #[inline]
@@ -116,7 +124,9 @@ pub fn limit_dispatch(max: Dispatch) -> Dispatch {
 #[inline]
 #[must_use]
 pub fn dispatch() -> Dispatch {
-    if allowed(Dispatch::Avx512) && Avx512::available() {
+    if allowed(Dispatch::Avx512Vbmi) && Avx512Vbmi::available() {
+        Dispatch::Avx512Vbmi
+    } else if allowed(Dispatch::Avx512) && Avx512::available() {
         Dispatch::Avx512
     } else if allowed(Dispatch::Avx2) && Avx2::available() {
         Dispatch::Avx2
@@ -128,6 +138,15 @@ pub fn dispatch() -> Dispatch {
 #[inline]
 fn allowed(d: Dispatch) -> bool {
     LIMIT.load(Ordering::Relaxed) >= d as u8
+}
+
+dispatch_cfg! {
+    vbmi: {
+        pub(crate) use crate::avx512::Avx512Vbmi;
+    } else {
+        /// No AVX-512 VBMI dispatch in this build: another name for the build's lanes.
+        pub(crate) type Avx512Vbmi = Native;
+    }
 }
 
 dispatch_cfg! {
@@ -177,7 +196,10 @@ fn try_on<I: Dispatched, J: Job<I>>(level: Dispatch, job: J) -> Option<J> {
 /// entry point per instruction set is in its lane module (`avx512.rs`, `avx2.rs`).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-pub(crate) fn run<J: Job<Native> + Job<Avx2> + Job<Avx512>>(job: J) {
+pub(crate) fn run<J: Job<Native> + Job<Avx2> + Job<Avx512> + Job<Avx512Vbmi>>(job: J) {
+    let Some(job) = try_on::<Avx512Vbmi, J>(Dispatch::Avx512Vbmi, job) else {
+        return;
+    };
     let Some(job) = try_on::<Avx512, J>(Dispatch::Avx512, job) else {
         return;
     };

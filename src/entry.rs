@@ -6,7 +6,7 @@
 //! crate that calls it. With them inline, `cargo build --release --tests` from a clean
 //! target took 26 minutes on 2 cores; a call per fill costs nothing next to the fill.
 
-use crate::dispatch::{self, Avx2, Avx512, Native};
+use crate::dispatch::{self, Avx2, Avx512, Avx512Vbmi, Native};
 use crate::fill::{BatchJob, HashSource, LengthMismatch, NoisePoints, Points, check_lengths, lens};
 use crate::fractal::{Fractal, FractalPoints};
 use crate::grid::{Grid, GridFill, GridJob, GridMismatch, RowsJob};
@@ -27,6 +27,7 @@ where
     Native: Batch<N, G>,
     Avx2: Batch<N, G>,
     Avx512: Batch<N, G>,
+    Avx512Vbmi: Batch<N, G>,
 {
     check_lengths(function, inputs, out.len(), lens(&grads))?;
     dispatch::run(BatchJob {
@@ -67,6 +68,7 @@ where
     Native: Batch<N, N>,
     Avx2: Batch<N, N>,
     Avx512: Batch<N, N>,
+    Avx512Vbmi: Batch<N, N>,
 {
     grid.check_all(function, out.len(), lens(&grads))?;
     dispatch::run(RowsJob {

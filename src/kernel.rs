@@ -14,14 +14,8 @@
 //! test thread's 2 MiB stack. The lane types' own methods stay `#[inline(always)]`.
 
 use crate::hash::{CELLS, PERIOD, ROW};
-use crate::lane::Lane;
+use crate::lane::{HashLanes, INV61, Lane, ROUND};
 
-/// 1/61 rounded to binary32.
-const INV61: f32 = 1.0 / 61.0;
-/// Adding and subtracting 1.5 * 2^23 rounds any |x| < 2^22 to the nearest integer.
-const ROUND: f32 = 12_582_912.0;
-/// 2^23: `2^23 + v` has `v` in its low mantissa bits for an integer `0 <= v < 2^23`.
-const TWO23: f32 = 8_388_608.0;
 /// The lattice index is taken from the coordinate clamped to +-2^24 (docs/SPEC.md section 1).
 const CLAMP: f32 = 16_777_216.0;
 /// Most corners a kernel has (4D).
@@ -94,20 +88,6 @@ pub(crate) fn axis<L: Lane>(c: L) -> Axis<L> {
     Axis { f, f1, s, i }
 }
 
-/// `P(v) = v*v mod 61` on integer-valued lanes `0 <= v <= 121`, exactly.
-///
-/// `v*v <= 14641` is exact; `vv/61 - (0.5 - 0.5/61)` lies within 0.4919 of the quotient
-/// `floor(vv/61)` (the computed value within 3e-5 of that), so rounding it to nearest gives
-/// the quotient and `vv - 61q` is the remainder, all exact.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn perm<L: Lane>(v: L) -> L {
-    const BIAS: f32 = 0.5 / 61.0 - 0.5;
-    let vv = v * v;
-    let q = (((vv * L::splat(INV61)) + L::splat(BIAS)) + L::splat(ROUND)) - L::splat(ROUND);
-    vv - q * L::splat(61.0)
-}
-
 /// `v mod 61` for integer-valued lanes `0 <= v <= 121`.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
@@ -140,16 +120,21 @@ impl Strategy for Compute {
         // share are computed once (common subexpressions of pure arithmetic).
         #[cfg_attr(not(debug_assertions), inline(always))]
         #[cfg_attr(debug_assertions, inline)]
-        fn chain<L: Lane, const N: usize, const C: usize>(i: &[L; N]) -> L::Bits {
-            let mut h = L::splat(0.0);
+        fn chain<L: Lane, const N: usize, const C: usize>(i: &[L::Hash; N]) -> L::Bits {
+            let mut h = L::Hash::zero();
             if C < 1 << N {
                 for k in (0..N).rev() {
-                    h = perm((i[k] + L::splat(((C >> k) & 1) as f32)) + h);
+                    h = L::Hash::step(i[k], ((C >> k) & 1) as u32, h);
                 }
             }
-            (h + L::splat(TWO23)).to_bits()
+            h.bits()
         }
-        per_corner!(chain::<L, N>(i))
+        // The indices in the lanes' hash domain (plain loop, as in `cell`).
+        let mut ix = [L::Hash::zero(); N];
+        for k in 0..N {
+            ix[k] = L::Hash::index(i[k]);
+        }
+        per_corner!(chain::<L, N>(&ix))
     }
 }
 
@@ -388,25 +373,6 @@ fn interpolate_carry<L: Lane, const N: usize, const D: bool>(
 mod tests {
     use super::*;
     use wide::{f32x4, f32x8};
-
-    /// The lane hash is exact for every argument the kernel can give it (0..=121), on
-    /// every width.
-    #[test]
-    fn perm_every_input_every_width() {
-        for v in 0..=121u32 {
-            let want = ((v * v) % 61) as f32;
-            let x = v as f32;
-            assert_eq!(perm(x).to_bits(), want.to_bits(), "P({v})");
-            for lane in perm(f32x4::splat(x)).to_array() {
-                assert_eq!(lane.to_bits(), want.to_bits(), "x4 P({v})");
-            }
-            for lane in perm(f32x8::splat(x)).to_array() {
-                assert_eq!(lane.to_bits(), want.to_bits(), "x8 P({v})");
-            }
-            let bits = (perm(x) + TWO23).to_bits();
-            assert_eq!(bits & 0x3F, (v * v) % 61);
-        }
-    }
 
     #[test]
     fn wrap61_every_input() {

@@ -26,6 +26,9 @@ pub trait Lane:
 {
     /// The unsigned integer lanes of the same width (bit patterns, table entries).
     type Bits: Copy;
+    /// The domain these lanes compute the lattice hash in ([`HashLanes`]): the `f32`
+    /// lanes themselves ([`FloatHash`]) unless an instruction set has a cheaper way.
+    type Hash: HashLanes<Self>;
 
     fn splat(v: f32) -> Self;
     /// IEEE-754 `floor` (also of -0, NaN and infinities).
@@ -63,8 +66,90 @@ pub trait Lane:
     fn abs(self) -> Self;
 }
 
+/// The lattice hash `P(v) = v*v mod 61` (docs/SPEC.md section 1) on the lanes `L`, in
+/// whatever domain `L` computes it best: the kernel's corner chains are written against
+/// this trait, so the hash domain is a choice of the lane type, not of the kernel.
+///
+/// Every implementation is exact for the arguments the kernel gives it (`i + o + h <= 121`)
+/// and so gives the SPEC's bits; each is tested on all 122 arguments.
+pub trait HashLanes<L: Lane>: Copy {
+    /// The lattice index `i` (an integer in `0..=60` held in the `f32` lanes).
+    fn index(i: L) -> Self;
+    /// The start of a chain (a hash of 0).
+    fn zero() -> Self;
+    /// One chain step, `P(i + o + h)`, for an index `i` from [`index`](Self::index), a
+    /// corner offset `o` in `{0, 1}` and a previous hash `h` (in `0..=60`).
+    fn step(i: Self, o: u32, h: Self) -> Self;
+    /// The hash as bits whose low six bits hold it (the kernel reads the gradient signs
+    /// from bits 0 to 3).
+    fn bits(self) -> L::Bits;
+}
+
+/// 1/61 rounded to binary32.
+pub(crate) const INV61: f32 = 1.0 / 61.0;
+/// Adding and subtracting 1.5 * 2^23 rounds any |x| < 2^22 to the nearest integer.
+pub(crate) const ROUND: f32 = 12_582_912.0;
+/// 2^23: `2^23 + v` has `v` in its low mantissa bits for an integer `0 <= v < 2^23`.
+pub(crate) const TWO23: f32 = 8_388_608.0;
+
+/// The hash in the `f32` lanes themselves: every value an integer held exactly in an `f32`.
+#[derive(Clone, Copy)]
+pub struct FloatHash<L>(L);
+
+/// `P(v) = v*v mod 61` on integer-valued lanes `0 <= v <= 121`, exactly.
+///
+/// `v*v <= 14641` is exact; `vv/61 - (0.5 - 0.5/61)` lies within 0.4919 of the quotient
+/// `floor(vv/61)` (the computed value within 3e-5 of that), so rounding it to nearest gives
+/// the quotient and `vv - 61q` is the remainder, all exact.
+#[inline(always)]
+fn perm<L: Lane>(v: L) -> L {
+    const BIAS: f32 = 0.5 / 61.0 - 0.5;
+    let vv = v * v;
+    let q = (((vv * L::splat(INV61)) + L::splat(BIAS)) + L::splat(ROUND)) - L::splat(ROUND);
+    vv - q * L::splat(61.0)
+}
+
+impl<L: Lane> HashLanes<L> for FloatHash<L> {
+    #[inline(always)]
+    fn index(i: L) -> Self {
+        FloatHash(i)
+    }
+    #[inline(always)]
+    fn zero() -> Self {
+        FloatHash(L::splat(0.0))
+    }
+    #[inline(always)]
+    fn step(i: Self, o: u32, h: Self) -> Self {
+        FloatHash(perm((i.0 + L::splat(o as f32)) + h.0))
+    }
+    #[inline(always)]
+    fn bits(self) -> L::Bits {
+        (self.0 + L::splat(TWO23)).to_bits()
+    }
+}
+
+impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
+    #[inline(always)]
+    fn index(i: Pair<L>) -> Self {
+        Pair(L::Hash::index(i.0), L::Hash::index(i.1))
+    }
+    #[inline(always)]
+    fn zero() -> Self {
+        Pair(L::Hash::zero(), L::Hash::zero())
+    }
+    #[inline(always)]
+    fn step(i: Self, o: u32, h: Self) -> Self {
+        Pair(L::Hash::step(i.0, o, h.0), L::Hash::step(i.1, o, h.1))
+    }
+    #[inline(always)]
+    fn bits(self) -> (L::Bits, L::Bits) {
+        (self.0.bits(), self.1.bits())
+    }
+}
+
 impl Lane for f32 {
     type Bits = u32;
+    type Hash = FloatHash<f32>;
 
     #[inline(always)]
     fn splat(v: f32) -> Self {
@@ -153,6 +238,7 @@ macro_rules! impl_lane {
     ($f:ident, $u:ident, $n:literal) => {
         impl Lane for $f {
             type Bits = $u;
+            type Hash = FloatHash<$f>;
 
             #[inline(always)]
             fn splat(v: f32) -> Self {
@@ -189,7 +275,6 @@ macro_rules! impl_lane {
             #[inline(always)]
             fn field_to_f32(b: $u, shift: u32, mask: u32) -> Self {
                 // A value v < 2^23 ORed into the mantissa of 2^23 is the float 2^23 + v.
-                const TWO23: f32 = 8_388_608.0;
                 let v = (b >> shift) & $u::splat(mask);
                 cast::<$u, $f>(v | $u::splat(TWO23.to_bits())) - $f::splat(TWO23)
             }
@@ -344,6 +429,7 @@ impl<L: Lane> Div for Pair<L> {
 
 impl<L: Lane> Lane for Pair<L> {
     type Bits = (L::Bits, L::Bits);
+    type Hash = Pair<L::Hash>;
 
     #[inline(always)]
     fn splat(v: f32) -> Self {
@@ -448,6 +534,60 @@ mod tests {
 
     fn same(want: f32, got: f32) -> bool {
         (want.is_nan() && got.is_nan()) || want.to_bits() == got.to_bits()
+    }
+
+    /// One chain step of the float hash, `P(i + o + h)`, is exact for every argument the
+    /// kernel can give it (`i, h` in `0..=60`, `o` in `{0, 1}`, so `0..=121`), on every
+    /// width, and its bits hold the hash in their low six bits.
+    #[test]
+    fn float_hash_every_argument_every_width() {
+        fn check<L: Lane>(lanes: fn(L::Bits) -> [u32; 16]) {
+            for i in 0..=60u32 {
+                for o in 0..=1u32 {
+                    for h in 0..=60u32 {
+                        let want = crate::hash::perm(i + o + h);
+                        let ix = FloatHash::<L>::index(L::splat(i as f32));
+                        let hx = FloatHash::<L>::index(L::splat(h as f32));
+                        let got = FloatHash::step(ix, o, hx);
+                        let f = FloatHash::step(ix, o, FloatHash::zero());
+                        for (k, (b, b0)) in lanes(got.bits())
+                            .into_iter()
+                            .zip(lanes(f.bits()))
+                            .enumerate()
+                            .take(L::LANES)
+                        {
+                            assert_eq!(b & 0x3F, want, "P({i} + {o} + {h}) lane {k}");
+                            assert_eq!(
+                                b0 & 0x3F,
+                                crate::hash::perm(i + o),
+                                "P({i} + {o}) lane {k}"
+                            );
+                            // Exactly the integer (no stray bits above the hash).
+                            assert_eq!(f32::from_bits(b) - TWO23, want as f32);
+                        }
+                    }
+                }
+            }
+        }
+        fn widen<const N: usize>(a: [u32; N]) -> [u32; 16] {
+            core::array::from_fn(|k| a.get(k).copied().unwrap_or(0))
+        }
+        check::<f32>(|b| widen([b]));
+        check::<f32x4>(|b| widen(b.to_array()));
+        check::<f32x8>(|b| widen(b.to_array()));
+        check::<f32x16>(|b| widen(b.to_array()));
+        check::<Pair<f32x4>>(|(a, b)| {
+            let (a, b) = (a.to_array(), b.to_array());
+            core::array::from_fn(|k| {
+                if k < 4 {
+                    a[k]
+                } else if k < 8 {
+                    b[k - 4]
+                } else {
+                    0
+                }
+            })
+        });
     }
 
     /// Every width's floor against `libm::floorf` on 16 consecutive patterns from `b`.

@@ -181,8 +181,9 @@
 pub use wide;
 
 /// The items of the first block where the fills can dispatch at run time to AVX2 (`avx2`:
-/// the `runtime-dispatch` feature on an x86-64 build without AVX2) or to AVX-512 (`avx512`:
-/// on an x86-64 build without AVX-512F), those of the second elsewhere: the one place these
+/// the `runtime-dispatch` feature on an x86-64 build without AVX2), to AVX-512 (`avx512`:
+/// on an x86-64 build without AVX-512F) or to AVX-512 VBMI (`vbmi`: on an x86-64 build
+/// without VBMI, also `x86-64-v4`), those of the second elsewhere: the one place these
 /// conditions are written.
 macro_rules! dispatch_cfg {
     (avx2: { $($yes:item)* } else { $($no:item)* }) => {
@@ -192,6 +193,16 @@ macro_rules! dispatch_cfg {
         )*
         $(
             #[cfg(not(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx2"))))]
+            $no
+        )*
+    };
+    (vbmi: { $($yes:item)* } else { $($no:item)* }) => {
+        $(
+            #[cfg(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx512vbmi")))]
+            $yes
+        )*
+        $(
+            #[cfg(not(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx512vbmi"))))]
             $no
         )*
     };
@@ -215,7 +226,7 @@ dispatch_cfg! {
     avx2: { mod avx2; } else {}
 }
 dispatch_cfg! {
-    avx512: { mod avx512; mod cpu; } else {}
+    vbmi: { mod avx512; mod cpu; } else {}
 }
 mod dispatch;
 mod entry;

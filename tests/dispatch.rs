@@ -4,7 +4,7 @@
 //! `Dispatch` cap, each against per-point scalar evaluation.
 //!
 //! One test function, because the cap is global (`limit_dispatch`); this file is its own
-//! test binary. `MNOISE_REQUIRE_DISPATCH=build|avx2|avx512` (set by CI to the CPU's best)
+//! test binary. `MNOISE_REQUIRE_DISPATCH=build|avx2|avx512|avx512vbmi` (set by CI to the CPU's best)
 //! makes the test fail if that path could not be run, so that it cannot pass by testing
 //! only the build's own lanes.
 
@@ -129,10 +129,18 @@ fn fractal_fills(rng: &mut Rng, what: Dispatch) {
     }
 }
 
+/// Every path, least capable first.
+const ALL: [Dispatch; 4] = [
+    Dispatch::Build,
+    Dispatch::Avx2,
+    Dispatch::Avx512,
+    Dispatch::Avx512Vbmi,
+];
+
 #[test]
 fn every_dispatch_path_gives_the_same_bits() {
     let mut ran = Vec::new();
-    for cap in [Dispatch::Build, Dispatch::Avx2, Dispatch::Avx512] {
+    for cap in ALL {
         let now = mnoise::limit_dispatch(cap);
         assert!(now <= cap, "limit {cap:?} but the fills run on {now:?}");
         assert_eq!(now, mnoise::dispatch());
@@ -148,18 +156,24 @@ fn every_dispatch_path_gives_the_same_bits() {
         fractal_fills(&mut rng, now);
         ran.push(now);
     }
-    mnoise::limit_dispatch(Dispatch::Avx512);
+    mnoise::limit_dispatch(Dispatch::Avx512Vbmi);
     eprintln!("dispatch paths tested: {ran:?}");
     if let Ok(need) = std::env::var("MNOISE_REQUIRE_DISPATCH") {
         let need = match need.as_str() {
             "build" => Dispatch::Build,
             "avx2" => Dispatch::Avx2,
             "avx512" => Dispatch::Avx512,
-            other => panic!("MNOISE_REQUIRE_DISPATCH={other}: expected build, avx2 or avx512"),
+            "avx512vbmi" => Dispatch::Avx512Vbmi,
+            other => panic!(
+                "MNOISE_REQUIRE_DISPATCH={other}: expected build, avx2, avx512 or avx512vbmi"
+            ),
         };
-        assert!(
-            ran.contains(&need),
-            "{need:?} was required but only {ran:?} ran"
-        );
+        // The required path and every path below it (the CPU has them all).
+        for path in ALL.into_iter().filter(|&p| p <= need) {
+            assert!(
+                ran.contains(&path),
+                "{need:?} was required, so {path:?} too, but only {ran:?} ran"
+            );
+        }
     }
 }
