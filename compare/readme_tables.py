@@ -19,6 +19,7 @@ WORKLOADS = [
 ]
 IMPLS = [
     "mnoise",
+    "mnoise (AVX-512F cap)",
     "mnoise (AVX2 cap)",
     "mnoise (scalar loop)",
     "quick-noise (static)",

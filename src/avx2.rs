@@ -27,11 +27,13 @@ use core::arch::x86_64::{
     _mm256_cmp_ps, _mm256_cvttps_epi32, _mm256_div_ps, _mm256_floor_ps, _mm256_loadu_ps,
     _mm256_loadu_si256, _mm256_mul_ps, _mm256_or_si256, _mm256_set1_epi32, _mm256_set1_ps,
     _mm256_sll_epi32, _mm256_srl_epi32, _mm256_storeu_ps, _mm256_storeu_si256, _mm256_sub_ps,
-    _mm256_xor_ps,
+    _mm256_xor_ps, _mm256_add_epi16, _mm256_mulhi_epu16, _mm256_mullo_epi16, _mm256_packus_epi32,
+    _mm256_set1_epi16, _mm256_setzero_si256, _mm256_srli_epi16, _mm256_sub_epi16,
+    _mm256_unpackhi_epi16, _mm256_unpacklo_epi16,
 };
 use core::ops::{Add, Div, Mul, Sub};
 
-use crate::lane::{Dispatched, FloatHash, Isa, Job, Lane, Pair, SIGN};
+use crate::lane::{Dispatched, FloatHash, HashLanes, Isa, Job, Lane, Pair, SIGN};
 
 /// 8 `f32` lanes in one AVX register.
 #[derive(Clone, Copy)]
@@ -90,6 +92,7 @@ fn splat_u(v: u32) -> __m256i {
 impl Lane for F8 {
     type Bits = B8;
     type Hash = FloatHash<F8>;
+    type PairHash = W16;
 
     #[inline(always)]
     fn splat(v: f32) -> Self {
@@ -188,6 +191,56 @@ impl Lane for F8 {
     }
 }
 
+/// The hash of two [`F8`] vectors side by side in the 16 `u16` lanes of one register, so
+/// that each hash step is one pass of 16-bit integer operations for both: `v*v` (at most
+/// 121^2 = 14641, so it fits) and `v*v mod 61` by a multiply-high, a shift, a multiply and
+/// a subtraction.
+///
+/// The lanes are in `vpackusdw`'s order (per 128-bit half: four lanes of the first vector,
+/// then four of the second); `bits` undoes exactly that order by unpacking each half with
+/// zeros, so no lane crosses a half.
+#[derive(Clone, Copy)]
+pub(crate) struct W16(__m256i);
+
+/// `floor(x / 61) = (x * M) >> 20` for every `0 <= x <= 14641`: `M = ceil(2^20 / 61)` is
+/// 0.23 above `2^20/61`, which adds at most `14641 * 0.23 / 2^20 < 0.004` to a quotient
+/// whose fraction is at most 60/61 (the unit test checks every `x` as well).
+const MOD61_MUL: u16 = 17_190;
+const MOD61_SHIFT: i32 = 4;
+
+impl HashLanes<Pair<F8>> for W16 {
+    #[inline(always)]
+    fn index(i: Pair<F8>) -> Self {
+        // SAFETY: see the module docs (F8 values exist only inside the AVX2 entry). The
+        // indices are integers in 0..=60, so the conversion is exact and the unsigned
+        // saturating pack keeps them.
+        W16(unsafe { _mm256_packus_epi32(_mm256_cvttps_epi32(i.0.0), _mm256_cvttps_epi32(i.1.0)) })
+    }
+    #[inline(always)]
+    fn zero() -> Self {
+        W16(unsafe { _mm256_setzero_si256() })
+    }
+    #[inline(always)]
+    fn step(i: Self, o: u32, h: Self) -> Self {
+        unsafe {
+            let v = _mm256_add_epi16(_mm256_add_epi16(i.0, _mm256_set1_epi16(o as i16)), h.0);
+            let vv = _mm256_mullo_epi16(v, v);
+            let q = _mm256_srli_epi16::<MOD61_SHIFT>(_mm256_mulhi_epu16(
+                vv,
+                _mm256_set1_epi16(MOD61_MUL as i16),
+            ));
+            W16(_mm256_sub_epi16(vv, _mm256_mullo_epi16(q, _mm256_set1_epi16(61))))
+        }
+    }
+    #[inline(always)]
+    fn bits(self) -> (B8, B8) {
+        unsafe {
+            let zero = _mm256_setzero_si256();
+            (B8(_mm256_unpacklo_epi16(self.0, zero)), B8(_mm256_unpackhi_epi16(self.0, zero)))
+        }
+    }
+}
+
 /// The AVX2 instruction set: its lanes are those of a `-C target-cpu=x86-64-v3` build
 /// (four vectors side by side in 1D and 2D, two in 3D and 4D, one for the 4D fills with a
 /// gradient and for the grids; see the native choice in `dispatch.rs`).
@@ -226,4 +279,51 @@ impl Dispatched for Avx2 {
 #[target_feature(enable = "avx2")]
 fn entry<J: Job<Avx2>>(job: J) {
     job.run();
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::{Avx2, F8, MOD61_MUL, MOD61_SHIFT};
+    use crate::lane::{Dispatched, Job, Pair, hash_check};
+    use std::vec::Vec;
+
+    /// [`hash_check::run`] inside the AVX2 entry: one vector (the float hash) and two side
+    /// by side (the 16-bit hash).
+    struct Steps<'a>(&'a mut [Vec<u32>; 2]);
+
+    impl Job<Avx2> for Steps<'_> {
+        #[inline(always)]
+        fn run(self) {
+            hash_check::run::<F8>(&mut self.0[0]);
+            hash_check::run::<Pair<F8>>(&mut self.0[1]);
+        }
+    }
+
+    /// The reduction of the 16-bit hash is exact for every `v*v` it can see (every value
+    /// up to 121^2, not only the squares).
+    #[test]
+    fn mod61_by_multiply_high() {
+        for x in 0..=121u32 * 121 {
+            assert_eq!((x * u32::from(MOD61_MUL)) >> (16 + MOD61_SHIFT), x / 61, "{x}");
+        }
+    }
+
+    /// Both AVX2 hash domains give `P(i + o + h)` for every argument, where the CPU has
+    /// AVX2; with `MNOISE_REQUIRE_DISPATCH` naming AVX2 or better (CI on such a CPU) it
+    /// fails where it cannot run.
+    #[test]
+    fn avx2_hash_every_argument() {
+        let mut got = [Vec::new(), Vec::new()];
+        if Avx2::try_run(Steps(&mut got)).is_some() {
+            let need = std::env::var("MNOISE_REQUIRE_DISPATCH").unwrap_or_default();
+            assert!(need.is_empty() || need == "build", "AVX2 required but this CPU does not run it");
+            std::eprintln!("no AVX2 on this CPU: the AVX2 hash not tested");
+            return;
+        }
+        hash_check::check("F8", 8, &got[0]);
+        hash_check::check("Pair<F8>", 16, &got[1]);
+        // The 16-bit domain: exactly the integer.
+        assert!(got[1].iter().all(|&b| b < 61));
+    }
 }

@@ -118,6 +118,7 @@ fn splat_u(v: u32) -> __m512i {
 impl<K: Kind> Lane for F16<K> {
     type Bits = B16;
     type Hash = K::Hash;
+    type PairHash = Pair<K::Hash>;
 
     #[inline(always)]
     fn splat(v: f32) -> Self {
@@ -323,43 +324,28 @@ avx512_isa!(
 #[cfg(test)]
 mod tests {
     extern crate std;
-    use super::{Avx512Vbmi, F16, H16, Vbmi};
-    use crate::lane::{Dispatched, HashLanes, Job, Lane};
+    use super::{Avx512Vbmi, F16, Vbmi};
+    use crate::lane::{Dispatched, Job, Pair, hash_check};
+    use std::vec::Vec;
 
-    /// Runs every chain step the kernel can ask for inside the VBMI entry: `(i, o, h)` for
-    /// `i, h` in `0..=60`, `o` in `{0, 1}`, with `i` across the 16 lanes (and the lanes
-    /// past 60 repeating lane 0), storing the hash bits.
-    struct AllSteps<'a>(&'a mut std::vec::Vec<[u32; 16]>);
+    /// [`hash_check::run`] inside the VBMI entry, on one vector and on two side by side.
+    struct Steps<'a>(&'a mut [Vec<u32>; 2]);
 
-    impl Job<Avx512Vbmi> for AllSteps<'_> {
+    impl Job<Avx512Vbmi> for Steps<'_> {
+        #[inline(always)]
         fn run(self) {
-            for base in (0..=60u32).step_by(16) {
-                let i: [f32; 16] = core::array::from_fn(|k| {
-                    let v = base + k as u32;
-                    if v <= 60 { v as f32 } else { base as f32 }
-                });
-                let ix = H16::index(F16::<Vbmi>::load(&i));
-                for o in 0..=1 {
-                    let mut b = [0u32; 16];
-                    <F16<Vbmi>>::store_bits(H16::step(ix, o, H16::zero()).bits(), &mut b);
-                    self.0.push(b);
-                    for h in 0..=60 {
-                        let hx = H16::index(F16::<Vbmi>::splat(h as f32));
-                        <F16<Vbmi>>::store_bits(H16::step(ix, o, hx).bits(), &mut b);
-                        self.0.push(b);
-                    }
-                }
-            }
+            hash_check::run::<F16<Vbmi>>(&mut self.0[0]);
+            hash_check::run::<Pair<F16<Vbmi>>>(&mut self.0[1]);
         }
     }
 
-    /// The register-table hash gives exactly `P(i + o + h)` (all bits, not only the low
-    /// six) for every argument, where the CPU has VBMI; with
-    /// `MNOISE_REQUIRE_DISPATCH=avx512vbmi` (CI on such a CPU) it fails where it cannot run.
+    /// The register-table hash gives `P(i + o + h)` for every argument, where the CPU has
+    /// VBMI; with `MNOISE_REQUIRE_DISPATCH=avx512vbmi` (CI on such a CPU) it fails where it
+    /// cannot run.
     #[test]
     fn register_table_hash_every_argument() {
-        let mut got = std::vec::Vec::new();
-        if Avx512Vbmi::try_run(AllSteps(&mut got)).is_some() {
+        let mut got = [Vec::new(), Vec::new()];
+        if Avx512Vbmi::try_run(Steps(&mut got)).is_some() {
             assert_ne!(
                 std::env::var("MNOISE_REQUIRE_DISPATCH").as_deref(),
                 Ok("avx512vbmi"),
@@ -368,19 +354,9 @@ mod tests {
             std::eprintln!("no AVX-512 VBMI on this CPU: the register-table hash not tested");
             return;
         }
-        let mut rows = got.into_iter();
-        for base in (0..=60u32).step_by(16) {
-            for o in 0..=1u32 {
-                for h in [None].into_iter().chain((0..=60u32).map(Some)) {
-                    let row = rows.next().unwrap();
-                    for (k, &b) in row.iter().enumerate() {
-                        let i = if base + k as u32 <= 60 { base + k as u32 } else { base };
-                        let want = crate::hash::perm(i + o + h.unwrap_or(0));
-                        assert_eq!(b, want, "P({i} + {o} + {h:?})");
-                    }
-                }
-            }
-        }
-        assert!(rows.next().is_none());
+        hash_check::check("F16<Vbmi>", 16, &got[0]);
+        hash_check::check("Pair<F16<Vbmi>>", 32, &got[1]);
+        // Exactly the integer: the domain is i32, nothing above the hash.
+        assert!(got.iter().flatten().all(|&b| b < 61));
     }
 }

@@ -29,6 +29,9 @@ pub trait Lane:
     /// The domain these lanes compute the lattice hash in ([`HashLanes`]): the `f32`
     /// lanes themselves ([`FloatHash`]) unless an instruction set has a cheaper way.
     type Hash: HashLanes<Self>;
+    /// The hash domain of two vectors side by side ([`Pair`]): their two domains side by
+    /// side, unless one register holds both halves' hashes (the AVX2 lanes' 16-bit lanes).
+    type PairHash: HashLanes<Pair<Self>>;
 
     fn splat(v: f32) -> Self;
     /// IEEE-754 `floor` (also of -0, NaN and infinities).
@@ -150,6 +153,7 @@ impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
 impl Lane for f32 {
     type Bits = u32;
     type Hash = FloatHash<f32>;
+    type PairHash = Pair<Self::Hash>;
 
     #[inline(always)]
     fn splat(v: f32) -> Self {
@@ -239,6 +243,7 @@ macro_rules! impl_lane {
         impl Lane for $f {
             type Bits = $u;
             type Hash = FloatHash<$f>;
+            type PairHash = Pair<Self::Hash>;
 
             #[inline(always)]
             fn splat(v: f32) -> Self {
@@ -393,7 +398,7 @@ pub(crate) trait Job<I> {
     allow(dead_code)
 )]
 #[derive(Clone, Copy)]
-pub(crate) struct Pair<L>(L, L);
+pub struct Pair<L>(pub(crate) L, pub(crate) L);
 
 impl<L: Lane> Add for Pair<L> {
     type Output = Self;
@@ -429,7 +434,8 @@ impl<L: Lane> Div for Pair<L> {
 
 impl<L: Lane> Lane for Pair<L> {
     type Bits = (L::Bits, L::Bits);
-    type Hash = Pair<L::Hash>;
+    type Hash = L::PairHash;
+    type PairHash = Pair<Self::Hash>;
 
     #[inline(always)]
     fn splat(v: f32) -> Self {
@@ -528,66 +534,92 @@ impl_lane!(f32x4, u32x4, 4);
 impl_lane!(f32x8, u32x8, 8);
 impl_lane!(f32x16, u32x16, 16);
 
+/// The test of a [`HashLanes`] implementation: every chain step the kernel can ask for,
+/// `P(i + o + h)` for `i, h` in `0..=60` and `o` in `{0, 1}` (so every argument in
+/// `0..=121`), and the first step of a chain (`h` = [`HashLanes::zero`]). `run` is generic
+/// code, for a lane module's test to call inside its entry point; `check` compares.
+#[cfg(test)]
+pub(crate) mod hash_check {
+    extern crate std;
+    use super::{HashLanes, Lane, MAX_LANES};
+    use std::vec::Vec;
+
+    /// The lane `k` index of round `base`: `base + k`, or `base` past 60.
+    fn index(base: u32, k: usize) -> u32 {
+        let v = base + k as u32;
+        if v <= 60 { v } else { base }
+    }
+
+    /// Runs every step on `L`, with the indices `i` across the lanes; appends the bits of
+    /// every lane of every step to `out`; returns the number of lanes.
+    #[inline(always)]
+    pub(crate) fn run<L: Lane>(out: &mut Vec<u32>) -> usize {
+        for base in (0..=60u32).step_by(L::LANES) {
+            let i: [f32; MAX_LANES] = core::array::from_fn(|k| index(base, k) as f32);
+            let ix = L::Hash::index(L::load(&i));
+            for o in 0..=1 {
+                for h in [None].into_iter().chain((0..=60u32).map(Some)) {
+                    let hx = match h {
+                        None => L::Hash::zero(),
+                        Some(h) => L::Hash::index(L::splat(h as f32)),
+                    };
+                    let mut b = [0u32; MAX_LANES];
+                    L::store_bits(L::Hash::step(ix, o, hx).bits(), &mut b);
+                    out.extend_from_slice(&b[..L::LANES]);
+                }
+            }
+        }
+        L::LANES
+    }
+
+    /// Checks what [`run`] gave on `lanes` lanes: the low six bits are the hash, and the
+    /// bits above them are the same in every lane of every step.
+    pub(crate) fn check(name: &str, lanes: usize, got: &[u32]) {
+        let mut rows = got.chunks_exact(lanes);
+        let high = got[0] & !0x3F;
+        for base in (0..=60u32).step_by(lanes) {
+            for o in 0..=1u32 {
+                for h in [None].into_iter().chain((0..=60u32).map(Some)) {
+                    let row = rows.next().expect("too few steps");
+                    for (k, &b) in row.iter().enumerate() {
+                        let i = index(base, k);
+                        let want = crate::hash::perm(i + o + h.unwrap_or(0));
+                        assert_eq!(b & 0x3F, want, "{name}: P({i} + {o} + {h:?}), lane {k}");
+                        assert_eq!(b & !0x3F, high, "{name}: stray bits, lane {k}");
+                    }
+                }
+            }
+        }
+        assert!(rows.next().is_none(), "{name}: too many steps");
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
 
     fn same(want: f32, got: f32) -> bool {
         (want.is_nan() && got.is_nan()) || want.to_bits() == got.to_bits()
     }
 
-    /// One chain step of the float hash, `P(i + o + h)`, is exact for every argument the
-    /// kernel can give it (`i, h` in `0..=60`, `o` in `{0, 1}`, so `0..=121`), on every
-    /// width, and its bits hold the hash in their low six bits.
+    /// The float hash on every width (and two vectors side by side).
     #[test]
     fn float_hash_every_argument_every_width() {
-        fn check<L: Lane>(lanes: fn(L::Bits) -> [u32; 16]) {
-            for i in 0..=60u32 {
-                for o in 0..=1u32 {
-                    for h in 0..=60u32 {
-                        let want = crate::hash::perm(i + o + h);
-                        let ix = FloatHash::<L>::index(L::splat(i as f32));
-                        let hx = FloatHash::<L>::index(L::splat(h as f32));
-                        let got = FloatHash::step(ix, o, hx);
-                        let f = FloatHash::step(ix, o, FloatHash::zero());
-                        for (k, (b, b0)) in lanes(got.bits())
-                            .into_iter()
-                            .zip(lanes(f.bits()))
-                            .enumerate()
-                            .take(L::LANES)
-                        {
-                            assert_eq!(b & 0x3F, want, "P({i} + {o} + {h}) lane {k}");
-                            assert_eq!(
-                                b0 & 0x3F,
-                                crate::hash::perm(i + o),
-                                "P({i} + {o}) lane {k}"
-                            );
-                            // Exactly the integer (no stray bits above the hash).
-                            assert_eq!(f32::from_bits(b) - TWO23, want as f32);
-                        }
-                    }
-                }
-            }
+        for (name, run) in [
+            (
+                "f32",
+                hash_check::run::<f32> as fn(&mut std::vec::Vec<u32>) -> usize,
+            ),
+            ("f32x4", hash_check::run::<f32x4>),
+            ("f32x8", hash_check::run::<f32x8>),
+            ("f32x16", hash_check::run::<f32x16>),
+            ("Pair<f32x4>", hash_check::run::<Pair<f32x4>>),
+        ] {
+            let mut got = std::vec::Vec::new();
+            let lanes = run(&mut got);
+            hash_check::check(name, lanes, &got);
         }
-        fn widen<const N: usize>(a: [u32; N]) -> [u32; 16] {
-            core::array::from_fn(|k| a.get(k).copied().unwrap_or(0))
-        }
-        check::<f32>(|b| widen([b]));
-        check::<f32x4>(|b| widen(b.to_array()));
-        check::<f32x8>(|b| widen(b.to_array()));
-        check::<f32x16>(|b| widen(b.to_array()));
-        check::<Pair<f32x4>>(|(a, b)| {
-            let (a, b) = (a.to_array(), b.to_array());
-            core::array::from_fn(|k| {
-                if k < 4 {
-                    a[k]
-                } else if k < 8 {
-                    b[k - 4]
-                } else {
-                    0
-                }
-            })
-        });
     }
 
     /// Every width's floor against `libm::floorf` on 16 consecutive patterns from `b`.

@@ -107,22 +107,26 @@ fn bench<'a>(
     Pending { workload: workload.to_string(), name, api, lattice, f: Box::new(f) }
 }
 
-/// The `mnoise` row and its twin with the run-time dispatch capped at AVX2
-/// (`limit_dispatch(Avx2)` around each fill), timed side by side in the same rounds.
+/// The `mnoise` row and its twins with the run-time dispatch capped (`limit_dispatch`
+/// around each fill): at AVX-512F (the hash in `f32` lanes, where the uncapped row reads
+/// it from a VBMI register table) and at AVX2; all timed side by side in the same rounds.
 fn mnoise_rows<'a>(
     workload: &str,
     api: &'static str,
     lattice: Option<&'a dyn Fn(&[f32]) -> f32>,
     f: impl FnMut(&mut [f32]) + Clone + 'a,
-) -> [Pending<'a>; 2] {
-    let mut capped = f.clone();
+) -> [Pending<'a>; 3] {
+    let capped = |cap: mnoise::Dispatch, mut g: Box<dyn FnMut(&mut [f32]) + 'a>| {
+        move |o: &mut [f32]| {
+            mnoise::limit_dispatch(cap);
+            g(o);
+            mnoise::limit_dispatch(mnoise::Dispatch::Avx512Vbmi);
+        }
+    };
     [
-        bench(workload, "mnoise", api, lattice, f),
-        bench(workload, "mnoise (AVX2 cap)", api, lattice, move |o| {
-            mnoise::limit_dispatch(mnoise::Dispatch::Avx2);
-            capped(o);
-            mnoise::limit_dispatch(mnoise::Dispatch::Avx512);
-        }),
+        bench(workload, "mnoise", api, lattice, f.clone()),
+        bench(workload, "mnoise (AVX-512F cap)", api, lattice, capped(mnoise::Dispatch::Avx512, Box::new(f.clone()))),
+        bench(workload, "mnoise (AVX2 cap)", api, lattice, capped(mnoise::Dispatch::Avx2, Box::new(f))),
     ]
 }
 
@@ -757,7 +761,7 @@ pub fn main() {
         .unwrap_or_else(|| "unknown".into());
     println!("CPU: {cpu}; RUSTFLAGS at build time: {:?}", option_env!("RUSTFLAGS").unwrap_or(""));
     println!(
-        "quick-noise StaticArch = {}, runtime-detected = {}; mnoise fills: {:?} (build lanes {build}); \"mnoise (AVX2 cap)\": the same fill with limit_dispatch(Avx2)",
+        "quick-noise StaticArch = {}, runtime-detected = {}; mnoise fills: {:?} (build lanes {build}); \"mnoise (AVX-512F cap)\", \"mnoise (AVX2 cap)\": the same fill with limit_dispatch(Avx512), limit_dispatch(Avx2)",
         qn_static(),
         qn_detected(),
         mnoise::dispatch(),
