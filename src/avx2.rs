@@ -29,7 +29,7 @@ use core::arch::x86_64::{
     _mm256_sll_epi32, _mm256_srl_epi32, _mm256_storeu_ps, _mm256_storeu_si256, _mm256_sub_ps,
     _mm256_xor_ps, _mm256_add_epi16, _mm256_mulhi_epu16, _mm256_mullo_epi16, _mm256_packus_epi32,
     _mm256_set1_epi16, _mm256_setzero_si256, _mm256_srli_epi16, _mm256_sub_epi16,
-    _mm256_unpackhi_epi16, _mm256_unpacklo_epi16,
+    _mm256_unpackhi_epi16, _mm256_unpacklo_epi16, _mm256_i32gather_epi32, _mm256_max_epi32, _mm256_min_epi32,
 };
 use core::ops::{Add, Div, Mul, Sub};
 
@@ -147,12 +147,21 @@ impl Lane for F8 {
     }
     #[inline(always)]
     fn gather(self, table: &[u16]) -> B8 {
-        let mut idx = [0i32; 8];
-        unsafe { _mm256_storeu_si256(idx.as_mut_ptr().cast(), _mm256_cvttps_epi32(self.0)) };
-        // As in the `wide` lanes: a negative index would be huge and fail the bounds check;
-        // the kernel passes only indices in range (tested exhaustively).
-        let e = idx.map(|i| u32::from(table[i as usize]));
-        B8(unsafe { _mm256_loadu_si256(e.as_ptr().cast()) })
+        // One `vpgatherdd` of 32 bits at `table[i]` (the entry, and the next one masked
+        // off). The index is clamped to `0..=len-2`, so the gather stays inside the table
+        // for any lane value (also a NaN's); the kernel's indices are below `len - 1`
+        // (the tables end with one entry of padding; tested exhaustively).
+        let Some(last) = table.len().checked_sub(2) else {
+            return B8(splat_u(0));
+        };
+        unsafe {
+            let i = _mm256_min_epi32(
+                _mm256_max_epi32(_mm256_cvttps_epi32(self.0), _mm256_setzero_si256()),
+                _mm256_set1_epi32(last as i32),
+            );
+            let g = _mm256_i32gather_epi32::<2>(table.as_ptr().cast::<i32>(), i);
+            B8(_mm256_and_si256(g, splat_u(0xFFFF)))
+        }
     }
     const LANES: usize = 8;
     #[inline(always)]

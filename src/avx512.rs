@@ -36,7 +36,7 @@
 
 use core::arch::x86_64::{
     __m512, __m512i, _CMP_GE_OQ, _CMP_LE_OQ, _CMP_LT_OQ, _MM_FROUND_NO_EXC,
-    _MM_FROUND_TO_NEG_INF, _mm_cvtsi32_si128, _mm512_add_epi32, _mm512_add_ps, _mm512_permutex2var_epi8, _mm512_and_si512,
+    _MM_FROUND_TO_NEG_INF, _mm_cvtsi32_si128, _mm512_add_epi32, _mm512_add_ps, _mm512_i32gather_epi32, _mm512_max_epi32, _mm512_min_epi32, _mm512_permutex2var_epi8, _mm512_and_si512,
     _mm512_castps_si512, _mm512_castsi512_ps, _mm512_cmp_ps_mask, _mm512_cvttps_epi32,
     _mm512_div_ps, _mm512_loadu_epi32, _mm512_loadu_ps, _mm512_mask_blend_ps, _mm512_mul_ps,
     _mm512_or_si512, _mm512_roundscale_ps, _mm512_set1_epi32, _mm512_set1_ps, _mm512_sll_epi32,
@@ -174,12 +174,18 @@ impl<K: Kind> Lane for F16<K> {
     }
     #[inline(always)]
     fn gather(self, table: &[u16]) -> B16 {
-        let mut idx = [0i32; 16];
-        unsafe { _mm512_storeu_epi32(idx.as_mut_ptr(), _mm512_cvttps_epi32(self.0)) };
-        // As in the other lanes: a negative index would be huge and fail the bounds check;
-        // the kernel passes only indices in range (tested exhaustively).
-        let e = idx.map(|i| u32::from(table[i as usize]) as i32);
-        B16(unsafe { _mm512_loadu_epi32(e.as_ptr()) })
+        // One `vpgatherdd` of 32 bits at `table[i]`, clamped as in `avx2.rs`'s `gather`.
+        let Some(last) = table.len().checked_sub(2) else {
+            return B16(splat_u(0));
+        };
+        unsafe {
+            let i = _mm512_min_epi32(
+                _mm512_max_epi32(_mm512_cvttps_epi32(self.0), splat_u(0)),
+                splat_u(last as u32),
+            );
+            let g = _mm512_i32gather_epi32::<2>(i, table.as_ptr().cast());
+            B16(_mm512_and_si512(g, splat_u(0xFFFF)))
+        }
     }
     const LANES: usize = 16;
     #[inline(always)]

@@ -209,6 +209,26 @@ pub(crate) fn run<J: Job<Native> + Job<Avx2> + Job<Avx512> + Job<Avx512Vbmi>>(jo
     Job::<Native>::run(job);
 }
 
+/// The hash source of the value fills of dimension `dim` (1 to 4) that have none fixed
+/// (the free `fill1..4` and `ModifiedNoise`'s fills without `with_hash`): per path and
+/// dimension, the faster one in the `sources` workloads of the peer comparison (`cd compare
+/// && cargo bench`; README, "Lookup vs compute"). Build lanes: [`HashSource::DEFAULT`].
+/// The values do not depend on it.
+#[inline]
+pub(crate) fn auto_source(dim: usize) -> HashSource {
+    use HashSource::{Compute as C, Table as T};
+    let by_dim = match dispatch() {
+        Dispatch::Build => return HashSource::DEFAULT,
+        // i16 compute or gathers of the packed tables.
+        Dispatch::Avx2 => [C, T, T, C],
+        // f32 compute or gathers.
+        Dispatch::Avx512 => [T, T, T, T],
+        // The register table or gathers.
+        Dispatch::Avx512Vbmi => [C, T, C, C],
+    };
+    by_dim[dim.clamp(1, 4) - 1]
+}
+
 impl Default for HashSource {
     /// [`HashSource::DEFAULT`], or `Compute` where the fills run on AVX2 or AVX-512 by
     /// run-time dispatch.

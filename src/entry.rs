@@ -89,15 +89,16 @@ fn plain(hash: HashSource) -> NoisePoints<false> {
 macro_rules! fill_fns {
     ($($dim:literal: $fill:ident, $with:ident, [$($x:ident),+];)*) => {$(
         #[doc = concat!("Fills `out[i]` with ", $dim, "D noise at the `i`-th point of the input \
-            slices, with the default [`HashSource`].")]
+            slices, with the hash source measured faster for ", $dim, "D on the lanes the fill runs on \
+            (README, \"Lookup vs compute\"; the values do not depend on it).")]
         ///
-        /// Uses the widest lanes the build has; every value equals the scalar reference bit
+        /// Uses the widest lanes the build has (or dispatches to); every value equals the scalar reference bit
         /// for bit, tails included. All slices must have the same length (any length,
         /// including 0), else nothing is written and [`LengthMismatch`] names the lengths.
         // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
         #[allow(clippy::missing_inline_in_public_items)]
         pub fn $fill($($x: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-            points(stringify!($fill), plain(HashSource::default()), [$($x),+], out, [])
+            points(stringify!($fill), plain(dispatch::auto_source($dim)), [$($x),+], out, [])
         }
 
         #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
@@ -151,9 +152,20 @@ grid_fns! {
 }
 
 impl ModifiedNoise {
-    /// The noise of the value fills, with this seed and hash source.
+    /// The noise of the value fills of dimension `dim`, with this seed and hash source (if
+    /// none is fixed, the one the free fills of `dim` use).
     #[inline]
-    fn points(&self) -> NoisePoints<false> {
+    fn points(&self, dim: usize) -> NoisePoints<false> {
+        NoisePoints {
+            hash: self.hash().unwrap_or_else(|| dispatch::auto_source(dim)),
+            off: self.off,
+        }
+    }
+
+    /// The noise of the value grid fills (where the source does not matter: a grid hashes
+    /// once per cell), with this seed and hash source.
+    #[inline]
+    fn points_grid(&self) -> NoisePoints<false> {
         NoisePoints {
             hash: self.fill_hash(),
             off: self.off,
@@ -183,7 +195,7 @@ macro_rules! noise_fills {
             // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
             #[allow(clippy::missing_inline_in_public_items)]
             pub fn $fill(&self, $($xs: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-                points(concat!("ModifiedNoise::", stringify!($fill)), self.points(), [$($xs),+], out, [])
+                points(concat!("ModifiedNoise::", stringify!($fill)), self.points($dim), [$($xs),+], out, [])
             }
 
             #[doc = concat!("Fills `out[i]` with ", $dim, "D noise and `grad[k][i]` with its \
@@ -214,7 +226,7 @@ macro_rules! noise_fills {
             // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
             #[allow(clippy::missing_inline_in_public_items)]
             pub fn $grid(&self, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
-                grid_values(concat!("ModifiedNoise::", stringify!($grid)), self.points(), grid, out)
+                grid_values(concat!("ModifiedNoise::", stringify!($grid)), self.points_grid(), grid, out)
             }
 
             #[doc = concat!("Fills `out` with ", $dim, "D noise and `grad[k]` with its derivative \

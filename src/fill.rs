@@ -9,22 +9,31 @@ use crate::lane::{Batch, Job, Lane, MAX_LANES};
 
 /// Where the lattice hash comes from. Both give identical bits; only speed differs.
 ///
-/// The default is the one measured faster for the batch fills on the build's lanes
-/// (`cd compare && cargo bench`, its `compute hash` and `table hash` rows): `Table` on
-/// 4-lane builds (SSE2: 2D about 14% faster, 3D about 4% slower), `Compute` with AVX and
-/// AVX-512 (2D 12 to 25% and 3D 35 to 40% faster), since a table read costs one scalar load
-/// per lane. Grid fills hash once per cell, so there the choice does not matter (equal
-/// instruction counts, `cargo bench --bench instructions`).
+/// What each one is depends on the lanes a fill runs on (README, "Lookup vs compute",
+/// measured per path and dimension):
 ///
-/// With the `runtime-dispatch` feature (on by default) an x86-64 build without AVX2 runs
-/// the fills on AVX2 when the CPU has it, and then `HashSource::default()` is `Compute`;
-/// [`HashSource::DEFAULT`] is the build's own choice, fixed at compile time.
+/// | lanes | `Compute` | `Table` |
+/// |---|---|---|
+/// | `wide` (the build's own lanes, also scalar) | `v*v mod 61` in exact `f32` arithmetic | one scalar load per lane and table entry |
+/// | AVX2 (run-time dispatch) | in 16-bit integer lanes, two vectors per register | `vpgatherdd` |
+/// | AVX-512F (run-time dispatch) | in exact `f32` arithmetic, 16 lanes | `vpgatherdd` |
+/// | AVX-512 VBMI (run-time dispatch) | `P` from a 128-byte table held in two registers (`vpermi2b`) | `vpgatherdd` |
+///
+/// The batch fills of values that take no source (`fill1..4`, and `ModifiedNoise`'s fills
+/// without [`with_hash`](crate::ModifiedNoise::with_hash)) pick the faster one per path and
+/// dimension. [`HashSource::default()`] (the fills with a gradient, the grid fills, and
+/// [`Fractal`](crate::Fractal)'s default) is `Compute` on the dispatched paths and
+/// [`HashSource::DEFAULT`] on the build's lanes: `Table` on 4-lane builds (SSE2), `Compute`
+/// with AVX and AVX-512. Grid fills hash once per cell, so there the choice does not
+/// matter (equal instruction counts, `cargo bench --bench instructions`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum HashSource {
-    /// Computed in the lanes (`v*v mod 61` in exact `f32` arithmetic); no memory reads.
+    /// Computed in the lanes (exact arithmetic, or a register table on AVX-512 VBMI); no
+    /// memory reads.
     Compute,
-    /// Read from the tables baked at compile time (see [`table`](crate::table)).
+    /// Read from the tables baked at compile time (see [`table`](crate::table)), by scalar
+    /// loads or hardware gathers.
     Table,
 }
 
@@ -51,7 +60,7 @@ pub struct LengthMismatch {
 
 impl HashSource {
     /// The default of the build's own lanes, as a constant (see the type's docs; with
-    /// run-time dispatch to AVX2, [`HashSource::default()`] may differ).
+    /// run-time dispatch, [`HashSource::default()`] may differ).
     pub const DEFAULT: HashSource = if cfg!(target_feature = "avx") {
         HashSource::Compute
     } else {

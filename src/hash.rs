@@ -52,14 +52,18 @@ pub(crate) const CELL_COUNT: usize = (PERIOD * PERIOD) as usize;
 /// cell's corner `c`, where bit 0 of `c` is the x offset and bit 1 the y offset:
 /// `H2(x + (c & 1), y + (c >> 1))`. Those four bits are the gradient signs of that corner
 /// on the x, y, z and w axes.
-pub(crate) static CELLS: [u16; CELL_COUNT] = build_cells();
+///
+/// One entry of padding (zero) follows the last cell, so that a 32-bit hardware gather of
+/// any cell's entry stays inside the array.
+pub(crate) static CELLS: [u16; CELL_COUNT + 1] = build_cells();
 
 /// `P(v) | P(v + 1) << 8` for `v` in `0..61`: the two hashes a 3D or 4D corner chain needs
 /// from one axis (this is row 0 of the 2D hash table, since `H2(v, 0) = P(v)`).
-pub(crate) static ROW: [u16; PERIOD as usize] = build_row();
+/// One entry of padding follows, as for [`CELLS`].
+pub(crate) static ROW: [u16; PERIOD as usize + 1] = build_row();
 
-const fn build_cells() -> [u16; CELL_COUNT] {
-    let mut t = [0u16; CELL_COUNT];
+const fn build_cells() -> [u16; CELL_COUNT + 1] {
+    let mut t = [0u16; CELL_COUNT + 1];
     let mut x = 0;
     while x < PERIOD {
         let mut y = 0;
@@ -78,8 +82,8 @@ const fn build_cells() -> [u16; CELL_COUNT] {
     t
 }
 
-const fn build_row() -> [u16; PERIOD as usize] {
-    let mut t = [0u16; PERIOD as usize];
+const fn build_row() -> [u16; PERIOD as usize + 1] {
+    let mut t = [0u16; PERIOD as usize + 1];
     let mut v = 0;
     while v < PERIOD {
         t[v as usize] = (perm(v) | perm(v + 1) << 8) as u16;

@@ -57,8 +57,9 @@ impl Lanes for wide::f32x8 {}
 ///
 /// [`with_hash`](Self::with_hash) fixes where the lattice hash comes from; the values are
 /// the same either way. Without it, the point and lane methods compute the hash (as the
-/// free functions do) and the fills use [`HashSource::default()`], the source measured
-/// faster for them on the build's (or the dispatched) lanes.
+/// free functions do), the batch fills of values use the source the free fills use (the
+/// faster one per path and dimension, see [`HashSource`]) and the other fills use
+/// [`HashSource::default()`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct ModifiedNoise {
     seed: u32,

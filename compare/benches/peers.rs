@@ -55,14 +55,19 @@ struct Points {
     x: Vec<f32>,
     y: Vec<f32>,
     z: Vec<f32>,
+    w: Vec<f32>,
 }
 fn points(n: usize, seed: u64) -> Points {
     let mut r = SplitMix(seed);
-    let mut p = Points { x: Vec::with_capacity(n), y: Vec::with_capacity(n), z: Vec::with_capacity(n) };
+    let mut p = Points { x: Vec::with_capacity(n), y: Vec::with_capacity(n), z: Vec::with_capacity(n), w: Vec::new() };
     for _ in 0..n {
         p.x.push(r.coord());
         p.y.push(r.coord());
         p.z.push(r.coord());
+    }
+    // (w drawn after x, y, z, so that the 2D and 3D points are those of before.)
+    for _ in 0..n {
+        p.w.push(r.coord());
     }
     p
 }
@@ -358,6 +363,44 @@ mod sn {
             }
         }
     }
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn avx2_4(xs: &[f32], ys: &[f32], zs: &[f32], ws: &[f32], out: &mut [f32]) {
+        unsafe {
+            for ((((x, y), z), w), o) in xs
+                .chunks_exact(8)
+                .zip(ys.chunks_exact(8))
+                .zip(zs.chunks_exact(8))
+                .zip(ws.chunks_exact(8))
+                .zip(out.chunks_exact_mut(8))
+            {
+                let l = |s: &[f32]| _mm256_loadu_ps(s.as_ptr());
+                let v = simdnoise::avx2::simplex_4d(l(x), l(y), l(z), l(w), 0);
+                _mm256_storeu_ps(o.as_mut_ptr(), v);
+            }
+        }
+    }
+    pub unsafe fn sse2_4(xs: &[f32], ys: &[f32], zs: &[f32], ws: &[f32], out: &mut [f32]) {
+        unsafe {
+            for ((((x, y), z), w), o) in xs
+                .chunks_exact(4)
+                .zip(ys.chunks_exact(4))
+                .zip(zs.chunks_exact(4))
+                .zip(ws.chunks_exact(4))
+                .zip(out.chunks_exact_mut(4))
+            {
+                let l = |s: &[f32]| _mm_loadu_ps(s.as_ptr());
+                let v = simdnoise::sse2::simplex_4d(l(x), l(y), l(z), l(w), 0);
+                _mm_storeu_ps(o.as_mut_ptr(), v);
+            }
+        }
+    }
+    pub fn batch4(xs: &[f32], ys: &[f32], zs: &[f32], ws: &[f32], out: &mut [f32]) {
+        if is_x86_feature_detected!("avx2") {
+            unsafe { avx2_4(xs, ys, zs, ws, out) }
+        } else {
+            unsafe { sse2_4(xs, ys, zs, ws, out) }
+        }
+    }
     pub fn batch2(oct: u8, xs: &[f32], ys: &[f32], out: &mut [f32]) {
         if is_x86_feature_detected!("avx2") {
             unsafe { avx2_2(oct, xs, ys, out) }
@@ -608,7 +651,7 @@ pub fn main() {
         // ---------------- scattered points
         for &n in &[4096usize, 1 << 20] {
             let p = points(n, 0x5EED_0000 + n as u64);
-            let (xs, ys, zs) = (&p.x[..], &p.y[..], &p.z[..]);
+            let (xs, ys, zs, ws) = (&p.x[..], &p.y[..], &p.z[..], &p.w[..]);
             let nm = if n == 4096 { "4096" } else { "1M" };
             let mut out = vec![0.0f32; n];
 
@@ -751,6 +794,77 @@ pub fn main() {
                 }));
             }
             flush(pend, &mut out, &mut log, &mut rows);
+
+            // 4D (one octave; the peers with 4D: simdnoise, noise-functions, noise)
+            if oct == 1 {
+                let w = format!("scat4 {nm} {tag}");
+                let mut pend: Vec<Pending> = Vec::new();
+                pend.extend(mnoise_rows(&w, "fill4", None, move |o| mnoise::fill4(xs, ys, zs, ws, o).unwrap()));
+                pend.push(bench(&w, "mnoise (scalar loop)", "loop noise4", None, move |o| {
+                    for i in 0..o.len() {
+                        o[i] = mnoise::noise4(xs[i], ys[i], zs[i], ws[i]);
+                    }
+                }));
+                pend.push(bench(&w, "simdnoise (simplex!)", "avx2::simplex_4d lanes", None, move |o| {
+                    sn::batch4(xs, ys, zs, ws, o)
+                }));
+                pend.push(bench(&w, "noise-functions", "loop sample4", None, move |o| {
+                    for i in 0..o.len() {
+                        o[i] = NfPerlin.sample4([xs[i], ys[i], zs[i], ws[i]]);
+                    }
+                }));
+                let src: &dyn NoiseFn<f64, 4> = &nf_perlin;
+                pend.push(bench(&w, "noise", "loop NoiseFn::get (f64)", None, move |o| {
+                    for i in 0..o.len() {
+                        o[i] = src.get([xs[i] as f64, ys[i] as f64, zs[i] as f64, ws[i] as f64]) as f32;
+                    }
+                }));
+                flush(pend, &mut out, &mut log, &mut rows);
+            }
+
+            // Every hash source on every path this CPU has (one octave, 4096 points): the
+            // fill with a dispatch cap and a `HashSource`; the name says what runs.
+            if oct == 1 && n == 4096 {
+                use mnoise::{Dispatch as D, HashSource as H};
+                // The build's lanes are named by the build (SSE2 on the default target).
+                let lanes = if cfg!(target_feature = "avx512f") {
+                    "build AVX-512"
+                } else if cfg!(target_feature = "avx2") {
+                    "build AVX2"
+                } else {
+                    "SSE2"
+                };
+                let named = |what: &str| -> &'static str { Box::leak(format!("{lanes} {what}").into_boxed_str()) };
+                let sources: [(&str, D, H); 7] = [
+                    (named("f32 compute"), D::Build, H::Compute),
+                    (named("memory table, scalar loads"), D::Build, H::Table),
+                    ("AVX2 i16 compute", D::Avx2, H::Compute),
+                    ("AVX2 memory table, gathers", D::Avx2, H::Table),
+                    ("AVX-512F f32 compute", D::Avx512, H::Compute),
+                    ("AVX-512 memory table, gathers", D::Avx512, H::Table),
+                    ("AVX-512 VBMI register table", D::Avx512Vbmi, H::Compute),
+                ];
+                for dim in 1..=4 {
+                    let w = format!("sources {dim}D {nm}");
+                    let mut pend: Vec<Pending> = Vec::new();
+                    // (Only the paths this CPU and build reach: a row must be what it says.)
+                    for (name, cap, h) in sources.into_iter().filter(|s| mnoise::limit_dispatch(s.1) == s.1) {
+                        pend.push(bench(&w, name, "fillN_with + limit_dispatch", None, move |o| {
+                            mnoise::limit_dispatch(cap);
+                            match dim {
+                                1 => mnoise::fill1_with(h, xs, o),
+                                2 => mnoise::fill2_with(h, xs, ys, o),
+                                3 => mnoise::fill3_with(h, xs, ys, zs, o),
+                                _ => mnoise::fill4_with(h, xs, ys, zs, ws, o),
+                            }
+                            .unwrap();
+                            mnoise::limit_dispatch(D::Avx512Vbmi);
+                        }));
+                    }
+                    mnoise::limit_dispatch(D::Avx512Vbmi);
+                    flush(pend, &mut out, &mut log, &mut rows);
+                }
+            }
         }
     }
 
@@ -766,11 +880,17 @@ pub fn main() {
         qn_detected(),
         mnoise::dispatch(),
     );
-    println!("best of {RUNS} rounds, each running every implementation of a workload once; ratio = peer ns / mnoise ns (>1: mnoise faster)\n");
+    println!("best of {RUNS} rounds, each running every implementation of a workload once; ratio = peer ns / mnoise ns (>1: mnoise faster); in the `sources` workloads, ns / the first row's ns\n");
     println!("| workload | implementation | API | ns/sample | ratio | checksum (run 1) | 9 runs same | max abs at lattice pts |");
     println!("|---|---|---|---:|---:|---:|:-:|---:|");
+    // The ratio's base: the workload's `mnoise` row, or (the `sources` workloads) its first.
     let mut base = f64::NAN;
+    let mut last = "";
     for r in rows.iter().filter(|r| !r.ns.is_nan()) {
+        if r.workload != last {
+            last = &r.workload;
+            base = r.ns;
+        }
         if r.name == "mnoise" {
             base = r.ns;
         }
