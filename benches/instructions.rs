@@ -60,6 +60,24 @@ const CASES: &[&str] = &[
     "grid2 512x512 1/16 table",
     "grid3 64^3 1/16 compute",
     "grid3 64^3 1/16 table",
+    // Every hash source of the fills, per path valgrind can run and dimension (the README's
+    // "Lookup vs compute" table): `fillN_with` with `limit_dispatch`.
+    "source build 1D compute",
+    "source build 1D table",
+    "source build 2D compute",
+    "source build 2D table",
+    "source build 3D compute",
+    "source build 3D table",
+    "source build 4D compute",
+    "source build 4D table",
+    "source AVX2 1D compute",
+    "source AVX2 1D table",
+    "source AVX2 2D compute",
+    "source AVX2 2D table",
+    "source AVX2 3D compute",
+    "source AVX2 3D table",
+    "source AVX2 4D compute",
+    "source AVX2 4D table",
 ];
 
 macro_rules! lanes {
@@ -83,6 +101,28 @@ macro_rules! lanes {
 fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> usize {
     let dim = case.as_bytes()[0].wrapping_sub(b'0') as usize;
     let [x, y, z, w] = &p.c;
+    if let Some(rest) = case.strip_prefix("source ") {
+        // "source PATH ND SOURCE": the fill of values with that source, on that path.
+        let words: Vec<&str> = rest.split(' ').collect();
+        let cap = match words[0] {
+            "build" => mnoise::Dispatch::Build,
+            _ => mnoise::Dispatch::Avx2,
+        };
+        let h = if words[2] == "table" {
+            HashSource::Table
+        } else {
+            HashSource::Compute
+        };
+        mnoise::limit_dispatch(cap);
+        match words[1] {
+            "1D" => mnoise::fill1_with(h, &x[..N], &mut out[..N]),
+            "2D" => mnoise::fill2_with(h, &x[..N], &y[..N], &mut out[..N]),
+            "3D" => mnoise::fill3_with(h, &x[..N], &y[..N], &z[..N], &mut out[..N]),
+            _ => mnoise::fill4_with(h, &x[..N], &y[..N], &z[..N], &w[..N], &mut out[..N]),
+        }
+        .unwrap();
+        return N;
+    }
     if case == "fill1 compute" {
         mnoise::fill1_with(HashSource::Compute, &x[..N], &mut out[..N]).unwrap();
         return N;
@@ -330,6 +370,10 @@ fn main() {
         // Where the fills ran under valgrind (its emulated CPU has no AVX-512, so a
         // default build's fills count on the AVX2 lanes).
         let fills = stdout.split_whitespace().nth(5).unwrap_or("?");
+        if case.starts_with("source AVX2") && fills != "Avx2" {
+            // A row must be what it says: the AVX2 rows need the AVX2 lanes.
+            panic!("{case}: ran on {fills}, not on the AVX2 lanes (a build without dispatch?)");
+        }
         println!("| {case} | {:.1} |", collected / samples);
         if Some(case) == CASES.last() {
             println!("(fills dispatched to: {fills})");

@@ -4,6 +4,13 @@ run) as the README's peer tables: ns/sample, and in brackets peer time / mnoise 
 (> 1: mnoise is faster).
 
     python3 readme_tables.py "title" run.txt
+
+With `--sources`, the README's "Lookup vs compute" table instead: one row per hash source
+and path of the run's `sources` workloads, ns/sample per dimension, and where the output of
+`cargo bench --bench instructions` is given, instructions per sample in brackets (its
+`source build ...` and `source AVX2 ...` cases: the build's lanes and the AVX2 lanes).
+
+    python3 readme_tables.py --sources run.txt [instructions.txt]
 """
 import sys
 
@@ -30,7 +37,55 @@ IMPLS = [
 ]
 
 
+def sources(path, ir_path):
+    ns, order = {}, []
+    for line in open(path):
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) >= 4 and cells[0].startswith("sources ") and cells[3].replace(".", "", 1).isdigit():
+            dim = cells[0].split()[1]
+            ns[(cells[1], dim)] = float(cells[3])
+            if cells[1] not in order:
+                order.append(cells[1])
+    if not ns:
+        sys.exit(f"{path}: no `sources` rows")
+    ir = {}
+    if ir_path:
+        for line in open(ir_path):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if len(cells) == 2 and cells[0].startswith("source "):
+                _, lanes, dim, src = cells[0].split()
+                ir[(lanes, dim, src)] = float(cells[1])
+
+    def ir_key(name):
+        src = "table" if "table" in name and "register" not in name else "compute"
+        if name.startswith("SSE2") or name.startswith("build"):
+            return ("build", src)
+        if name.startswith("AVX2"):
+            return ("AVX2", src)
+        return None
+
+    dims = ["1D", "2D", "3D", "4D"]
+    print("| source | " + " | ".join(dims) + " |")
+    print("|---" * (len(dims) + 1) + "|")
+    for name in order:
+        k = ir_key(name)
+        row = []
+        for d in dims:
+            v = ns.get((name, d))
+            cell = "" if v is None else f"{v:.3g}"
+            if k and (k[0], d, k[1]) in ir:
+                cell += f" ({ir[(k[0], d, k[1])]:.1f})"
+            best = min((ns[(n, d)] for n in order if (n, d) in ns), default=None)
+            if v is not None and v == best:
+                cell = f"**{cell}**"
+            row.append(cell)
+        print(f"| {name} | " + " | ".join(row) + " |")
+
+
 def main():
+    if sys.argv[1] == "--sources":
+        sources(sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None)
+        return
     title, path = sys.argv[1], sys.argv[2]
     ns = {}
     for line in open(path):

@@ -33,7 +33,6 @@ fn features() -> u8 {
 }
 
 /// Whether this CPU and operating system run AVX2 code.
-#[cfg_attr(not(any(test, not(target_feature = "avx2"))), allow(dead_code))]
 #[inline]
 pub(crate) fn avx2() -> bool {
     features() & AVX2 != 0

@@ -8,7 +8,8 @@
 //! when it is compiled), and, with the `runtime-dispatch` feature on x86-64,
 //! [`Avx512Vbmi`] (the lanes of `avx512.rs` with the hash from a register table, for
 //! builds without VBMI), [`Avx512`] (the same lanes with the hash in `f32`, for builds
-//! without AVX-512) and [`Avx2`] (the lanes of `avx2.rs`, for builds without AVX2), each
+//! without AVX-512) and [`Avx2`] (the lanes of `avx2.rs`, for every build: also on
+//! `x86-64-v3` they hash faster than the build's `wide` lanes), each
 //! chosen once the CPU was found to have it.
 //! Where a build cannot dispatch to one, its name is another name for `Native`, so that a
 //! fill's bounds are the same on every build.
@@ -77,8 +78,9 @@ impl Isa for Native {
 /// With the `runtime-dispatch` feature (on by default), an x86-64 build runs the batch and
 /// grid fills on AVX-512 lanes with the hash read from a register table (VBMI's
 /// `vpermi2b`) when the build lacks VBMI and the CPU has it, else on AVX-512F lanes when
-/// the build lacks AVX-512 and the CPU has it, else on AVX2 lanes when the build lacks AVX2
-/// and the CPU has it, else on the build's own lanes.
+/// the build lacks AVX-512 and the CPU has it, else on the crate's own AVX2 lanes (16-bit
+/// hash, gathers; also in `x86-64-v3` builds, where they are faster than `wide`'s) when
+/// the CPU has AVX2, else on the build's own lanes.
 /// Every path gives the same bits (the tests check each one); only the speed differs.
 /// [`limit_dispatch`] caps the choice, for benchmarks and for testing each path on one
 /// machine. The lane functions (`noise3_x8`, ...) always use the build's own lanes.
@@ -87,7 +89,8 @@ impl Isa for Native {
 pub enum Dispatch {
     /// The lanes the build was compiled for (`wide`'s backend for its target features).
     Build,
-    /// AVX2 lanes, chosen at run time (an x86-64 build without AVX2 on an AVX2 CPU).
+    /// The crate's AVX2 lanes (the hash of two vectors in 16-bit lanes, table reads by
+    /// gathers), chosen at run time on an AVX2 CPU, also by `x86-64-v3` builds.
     Avx2,
     /// AVX-512F lanes, the hash computed in `f32` as on the other paths, chosen at run time
     /// (an x86-64 build without AVX-512 on an AVX-512F CPU).

@@ -181,18 +181,19 @@
 pub use wide;
 
 /// The items of the first block where the fills can dispatch at run time to AVX2 (`avx2`:
-/// the `runtime-dispatch` feature on an x86-64 build without AVX2), to AVX-512 (`avx512`:
+/// the `runtime-dispatch` feature on any x86-64 build, also `x86-64-v3`, whose `wide`
+/// lanes have neither the 16-bit hash nor the gathers), to AVX-512 (`avx512`:
 /// on an x86-64 build without AVX-512F) or to AVX-512 VBMI (`vbmi`: on an x86-64 build
 /// without VBMI, also `x86-64-v4`), those of the second elsewhere: the one place these
 /// conditions are written.
 macro_rules! dispatch_cfg {
     (avx2: { $($yes:item)* } else { $($no:item)* }) => {
         $(
-            #[cfg(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx2")))]
+            #[cfg(all(feature = "runtime-dispatch", target_arch = "x86_64"))]
             $yes
         )*
         $(
-            #[cfg(not(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx2"))))]
+            #[cfg(not(all(feature = "runtime-dispatch", target_arch = "x86_64")))]
             $no
         )*
     };
