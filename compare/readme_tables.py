@@ -21,6 +21,8 @@ WORKLOADS = [
     ("4096 points 3D", "scat3 4096 1 oct"),
     ("1M points 2D", "scat2 1M 1 oct"),
     ("1M points 3D", "scat3 1M 1 oct"),
+    ("4096 points 4D", "scat4 4096 1 oct"),
+    ("1M points 4D", "scat4 1M 1 oct"),
     ("grid 3D fBm 3 octaves", "grid3 64^3 fBm 3 oct"),
     ("1M points 3D fBm 3 octaves", "scat3 1M fBm 3 oct"),
 ]
