@@ -1,6 +1,8 @@
-//! AVX2 lanes for the run-time dispatch of x86-64 builds compiled without AVX2 (the
-//! default `x86_64-unknown-linux-gnu` target is SSE2 only): the lane type and the one `#[target_feature(enable = "avx2")]` entry point that runs any
-//! fill ([`Job`]) on them. The dispatch layer (`dispatch.rs`) decides when.
+//! AVX2 lanes for the run-time dispatch of x86-64 builds (the default
+//! `x86_64-unknown-linux-gnu` target is SSE2 only; `x86-64-v3` builds use them too, since
+//! they hash faster than `wide`'s): the lane type, its two hash domains, and the one
+//! `#[target_feature(enable = "avx2")]` entry point that runs any fill ([`Job`]) on them.
+//! The dispatch layer (`dispatch.rs`) decides when.
 //!
 //! `wide` chooses its backend when it is compiled, so a default build's `wide` types are
 //! SSE2 code even inside an AVX2 function. This module has its own 8-lane type, [`F8`],
@@ -8,16 +10,20 @@
 //! operations `wide`'s AVX2 backend uses (`vroundps` floor, ordered compares with
 //! `vblendvps`, `vcvttps2dq`, plain `+ - *`, integer shifts and bit operations), so its bits
 //! are those of every other path, and the tests check them on every machine that has AVX2.
+//! One vector hashes in `f32` (the chain of every other path); two side by side hash in the
+//! 16 `u16` lanes of one register ([`W16`]), exactly; table reads are `vpgatherdd`.
 //!
 //! # Safety
 //!
 //! The intrinsics are `unsafe` to call where AVX2 is not known to be present. The
-//! invariant that makes every `unsafe` block here sound: a value of type [`F8`] or [`B8`]
-//! exists only while code runs inside [`entry`], the `#[target_feature(enable = "avx2")]`
-//! function below. The types are private to this module; outside it they are named only
-//! as the lanes of the [`Avx2`] instruction set, and a [`Job`] on those lanes runs only
-//! through `Dispatched::try_run`, which calls [`entry`] after `cpu::avx2()` returned `true`. Loads
-//! and stores go through `first_chunk`, so they stay in bounds.
+//! invariant that makes every `unsafe` block here sound: a value of type [`F8`], [`B8`] or
+//! [`W16`] exists only while code runs inside [`entry`], the `#[target_feature(enable =
+//! "avx2")]` function below. The types are private to this module; outside it they are
+//! named only as the lanes of the [`Avx2`] instruction set, and a [`Job`] on those lanes
+//! runs only through `Dispatched::try_run`, which calls [`entry`] after `cpu::avx2()`
+//! returned `true`. Loads and stores go through `first_chunk`, so they stay in bounds; a
+//! gather reads 4 bytes at `table[i]` with `i` clamped to `0..=len-2` in the lane, so it
+//! stays inside the table for any lane value.
 
 #![allow(unsafe_code)]
 
