@@ -46,6 +46,7 @@ pub(crate) fn avx512f() -> bool {
 }
 
 /// Whether this CPU and operating system run AVX-512F, AVX-512BW and AVX-512 VBMI code.
+#[cfg_attr(not(any(test, not(target_feature = "avx512vbmi"))), allow(dead_code))]
 #[inline]
 pub(crate) fn avx512vbmi() -> bool {
     features() & AVX512VBMI != 0

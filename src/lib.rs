@@ -223,11 +223,12 @@ macro_rules! dispatch_cfg {
 // (`lane`, `cpu`, `avx2`, `avx512`), the hash and the kernel (`hash`, `kernel`), the fills
 // written once for any lanes (`fill`, `grid`, `fractal`, `modified`), the dispatch layer
 // (`dispatch`), the public fills (`entry`).
+// (`cpu` with `avx2`, the widest condition: every dispatching build detects AVX2.)
 dispatch_cfg! {
-    avx2: { mod avx2; } else {}
+    avx2: { mod avx2; mod cpu; } else {}
 }
 dispatch_cfg! {
-    vbmi: { mod avx512; mod cpu; } else {}
+    vbmi: { mod avx512; } else {}
 }
 mod dispatch;
 mod entry;
