@@ -187,35 +187,20 @@ pub use wide;
 /// without VBMI, also `x86-64-v4`), those of the second elsewhere: the one place these
 /// conditions are written.
 macro_rules! dispatch_cfg {
-    (avx2: { $($yes:item)* } else { $($no:item)* }) => {
-        $(
-            #[cfg(all(feature = "runtime-dispatch", target_arch = "x86_64"))]
-            $yes
-        )*
-        $(
-            #[cfg(not(all(feature = "runtime-dispatch", target_arch = "x86_64")))]
-            $no
-        )*
+    (avx2: $($blocks:tt)*) => {
+        dispatch_cfg!(@when [all(feature = "runtime-dispatch", target_arch = "x86_64")] $($blocks)*);
     };
-    (vbmi: { $($yes:item)* } else { $($no:item)* }) => {
-        $(
-            #[cfg(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx512vbmi")))]
-            $yes
-        )*
-        $(
-            #[cfg(not(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx512vbmi"))))]
-            $no
-        )*
+    (vbmi: $($blocks:tt)*) => {
+        dispatch_cfg!(@when [all(feature = "runtime-dispatch", target_arch = "x86_64",
+            not(target_feature = "avx512vbmi"))] $($blocks)*);
     };
-    (avx512: { $($yes:item)* } else { $($no:item)* }) => {
-        $(
-            #[cfg(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx512f")))]
-            $yes
-        )*
-        $(
-            #[cfg(not(all(feature = "runtime-dispatch", target_arch = "x86_64", not(target_feature = "avx512f"))))]
-            $no
-        )*
+    (avx512: $($blocks:tt)*) => {
+        dispatch_cfg!(@when [all(feature = "runtime-dispatch", target_arch = "x86_64",
+            not(target_feature = "avx512f"))] $($blocks)*);
+    };
+    (@when [$c:meta] { $($yes:item)* } else { $($no:item)* }) => {
+        $(#[cfg($c)] $yes)*
+        $(#[cfg(not($c))] $no)*
     };
 }
 
