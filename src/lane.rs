@@ -131,6 +131,38 @@ impl<L: Lane> HashLanes<L> for FloatHash<L> {
     }
 }
 
+/// The hash in a `u32`, for the scalar lane: `v*v % 61` by the integer unit (a multiply,
+/// and `% 61` by a constant, which the compiler turns into a multiply-high and a
+/// multiply-subtract), no conversions to and from `f32` inside a chain. Every step is
+/// exact: `v <= 121`, so `v*v <= 14641`.
+#[cfg_attr(not(any(target_arch = "arm", test)), allow(dead_code))]
+#[derive(Clone, Copy)]
+pub struct IntHash(u32);
+
+impl HashLanes<f32> for IntHash {
+    #[inline(always)]
+    fn index(i: f32) -> Self {
+        // `i` is an integer in `0..=60` (also for NaN input, see `kernel::axis`); `as`
+        // saturates, so even a broken invariant gives an in-range `u32`, not UB.
+        IntHash(i as u32)
+    }
+    #[inline(always)]
+    fn zero() -> Self {
+        IntHash(0)
+    }
+    #[inline(always)]
+    fn step(i: Self, o: u32, h: Self) -> Self {
+        // `i, h <= 60` and `o <= 1` (the trait's contract, tested on every argument), so
+        // nothing here can overflow, for any input coordinate.
+        let v = i.0 + o + h.0;
+        IntHash(v * v % 61)
+    }
+    #[inline(always)]
+    fn bits(self) -> u32 {
+        self.0
+    }
+}
+
 impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
     #[inline(always)]
     fn index(i: Pair<L>) -> Self {
@@ -152,6 +184,16 @@ impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
 
 impl Lane for f32 {
     type Bits = u32;
+    /// The integer hash on 32-bit Arm (Cortex-M and the like), where the compiler keeps
+    /// scalar code scalar: `examples/firmware/tools/count.py` counts 7 to 10% fewer
+    /// instructions per call on a Cortex-M4F and the functions take 15% less flash. The
+    /// float hash elsewhere: on x86-64 LLVM vectorizes the float chains of the four corners
+    /// (and loops around the scalar functions), which it does not do for the integer ones
+    /// (a `noise2` loop took 13.0 ns per point with the integer hash, 8.4 with the float one,
+    /// `compare`'s `mnoise (scalar loop)` row).
+    #[cfg(target_arch = "arm")]
+    type Hash = IntHash;
+    #[cfg(not(target_arch = "arm"))]
     type Hash = FloatHash<f32>;
     type PairHash = Pair<Self::Hash>;
 
@@ -603,9 +645,10 @@ mod tests {
         (want.is_nan() && got.is_nan()) || want.to_bits() == got.to_bits()
     }
 
-    /// The float hash on every width (and two vectors side by side).
+    /// The hash on every width (the integer hash of the scalar lane, the float hash of the
+    /// vectors, and two vectors side by side).
     #[test]
-    fn float_hash_every_argument_every_width() {
+    fn hash_every_argument_every_width() {
         for (name, run) in [
             (
                 "f32",
@@ -620,6 +663,22 @@ mod tests {
             let lanes = run(&mut got);
             hash_check::check(name, lanes, &got);
         }
+    }
+
+    /// The integer hash (the scalar lane's on 32-bit Arm) on every argument, on any host.
+    #[test]
+    fn int_hash_every_argument() {
+        let mut got = std::vec::Vec::new();
+        for i in 0..=60u32 {
+            let ix = IntHash::index(i as f32);
+            for o in 0..=1 {
+                for h in [None].into_iter().chain((0..=60u32).map(Some)) {
+                    let hx = h.map_or(IntHash::zero(), |h| IntHash::index(h as f32));
+                    got.push(IntHash::step(ix, o, hx).bits());
+                }
+            }
+        }
+        hash_check::check("IntHash", 1, &got);
     }
 
     /// Every width's floor against `libm::floorf` on 16 consecutive patterns from `b`.
