@@ -224,6 +224,8 @@ mod hash;
 mod kernel;
 mod lane;
 mod modified;
+#[cfg(feature = "rayon")]
+pub mod par;
 pub mod perlin;
 pub mod shaders;
 
@@ -239,6 +241,11 @@ pub use grid::{Grid, GridMismatch};
 pub use dispatch::{Dispatch, dispatch, limit_dispatch};
 pub use hash::PERIOD;
 pub use modified::{Lanes, ModifiedNoise};
+#[cfg(feature = "rayon")]
+pub use par::{
+    par_fill_grid1, par_fill_grid2, par_fill_grid3, par_fill_grid4, par_fill1, par_fill2,
+    par_fill3, par_fill4,
+};
 
 /// Generates the twelve public functions of one hash strategy.
 macro_rules! strategy_fns {
