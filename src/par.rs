@@ -20,11 +20,12 @@ use crate::modified::ModifiedNoise;
 /// (the cheapest fill, about 0.5 ns per sample on the machine of the README's tables).
 ///
 /// A fill's work is its number of samples times a weight per sample: 1 for value grids in
-/// 1D and 2D, 2 in 3D, 4 in 4D; 1, 2, 4 and 8 for batch fills of values in 1D to 4D; twice
-/// that with a gradient; times the octaves for a [`Fractal`]. A fill with less than twice
-/// this work runs on the calling thread, as the serial call. Chosen by measurement
-/// (README, "On every core"): below it, handing half the fill to another thread of rayon's
-/// pool (about 15 to 50 microseconds there, for the wake-ups) cost more than it saved.
+/// 1D and 2D, 2 in 3D, 4 in 4D; 1, 2, 4 and 8 for batch fills of values in 1D to 4D; with a
+/// gradient, twice the batch fill's weight (also on grids, whose gradient fills run through
+/// the batch kernel); times the octaves for a [`Fractal`]. A fill with less than twice this
+/// work runs on the calling thread, as the serial call. Chosen by measurement (README, "On
+/// every core"): below it, handing part of the fill to another thread of rayon's pool (a
+/// wake-up) cost more than it saved.
 pub const MIN_WORK: usize = 262_144;
 
 /// The weight per sample of a batch fill of values in `dim` dimensions (see [`MIN_WORK`]).
