@@ -592,21 +592,27 @@ pub(crate) mod hash_check {
         if v <= 60 { v } else { base }
     }
 
-    /// Runs every step on `L`, with the indices `i` across the lanes; appends the bits of
-    /// every lane of every step to `out`; returns the number of lanes.
+    /// Runs every step on `L`'s own hash, with the indices `i` across the lanes; appends
+    /// the bits of every lane of every step to `out`; returns the number of lanes.
     #[inline(always)]
     pub(crate) fn run<L: Lane>(out: &mut Vec<u32>) -> usize {
+        run_hash::<L, L::Hash>(out)
+    }
+
+    /// [`run`] on the hash `H` of lanes `L` (one `L` need not use).
+    #[inline(always)]
+    pub(crate) fn run_hash<L: Lane, H: HashLanes<L>>(out: &mut Vec<u32>) -> usize {
         for base in (0..=60u32).step_by(L::LANES) {
             let i: [f32; MAX_LANES] = core::array::from_fn(|k| index(base, k) as f32);
-            let ix = L::Hash::index(L::load(&i));
+            let ix = H::index(L::load(&i));
             for o in 0..=1 {
                 for h in [None].into_iter().chain((0..=60u32).map(Some)) {
                     let hx = match h {
-                        None => L::Hash::zero(),
-                        Some(h) => L::Hash::index(L::splat(h as f32)),
+                        None => H::zero(),
+                        Some(h) => H::index(L::splat(h as f32)),
                     };
                     let mut b = [0u32; MAX_LANES];
-                    L::store_bits(L::Hash::step(ix, o, hx).bits(), &mut b);
+                    L::store_bits(H::step(ix, o, hx).bits(), &mut b);
                     out.extend_from_slice(&b[..L::LANES]);
                 }
             }
@@ -669,16 +675,8 @@ mod tests {
     #[test]
     fn int_hash_every_argument() {
         let mut got = std::vec::Vec::new();
-        for i in 0..=60u32 {
-            let ix = IntHash::index(i as f32);
-            for o in 0..=1 {
-                for h in [None].into_iter().chain((0..=60u32).map(Some)) {
-                    let hx = h.map_or(IntHash::zero(), |h| IntHash::index(h as f32));
-                    got.push(IntHash::step(ix, o, hx).bits());
-                }
-            }
-        }
-        hash_check::check("IntHash", 1, &got);
+        let lanes = hash_check::run_hash::<f32, IntHash>(&mut got);
+        hash_check::check("IntHash", lanes, &got);
     }
 
     /// Every width's floor against `libm::floorf` on 16 consecutive patterns from `b`.
