@@ -79,24 +79,33 @@ fn split_points<const N: usize, const G: usize, F>(
     let mid = (n / k * (k / 2)).next_multiple_of(ALIGN);
     // Every slice has `n` elements (checked by the caller; again here, so that the splits
     // below are in bounds by construction).
-    if k < 2
-        || mid >= n
-        || inputs.iter().any(|s| s.len() != n)
-        || grads.iter().any(|g| g.len() != n)
-    {
+    if mid >= n || inputs.iter().any(|s| s.len() != n) || grads.iter().any(|g| g.len() != n) {
         fill(inputs, out, grads);
         return;
     }
     let ia = inputs.map(|s| &s[..mid]);
     let ib = inputs.map(|s| &s[mid..]);
-    let (oa, ob) = out.split_at_mut(mid);
-    let mut gs = grads.map(|g| g.split_at_mut(mid));
-    let ga = gs.each_mut().map(|p| core::mem::take(&mut p.0));
-    let gb = gs.map(|p| p.1);
+    let ((oa, ga), (ob, gb)) = split_outputs(out, grads, mid);
     rayon::join(
         || split_points(ia, oa, ga, k / 2, fill),
         || split_points(ib, ob, gb, k - k / 2, fill),
     );
+}
+
+/// The output and the gradient outputs of one part.
+type Outputs<'a, const G: usize> = (&'a mut [f32], [&'a mut [f32]; G]);
+
+/// `out` and every gradient output split at `mid` (each at least `mid` long).
+fn split_outputs<'a, const G: usize>(
+    out: &'a mut [f32],
+    grads: [&'a mut [f32]; G],
+    mid: usize,
+) -> (Outputs<'a, G>, Outputs<'a, G>) {
+    let (oa, ob) = out.split_at_mut(mid);
+    let mut gs = grads.map(|g| g.split_at_mut(mid));
+    let ga = gs.each_mut().map(|p| core::mem::take(&mut p.0));
+    let gb = gs.map(|p| p.1);
+    ((oa, ga), (ob, gb))
 }
 
 /// A batch fill on every core: the length check (naming `function`), then `fill` on each
@@ -144,24 +153,21 @@ fn split_grid<const N: usize, const G: usize, F>(
     // A tile's `start` is `i32`: split only where every tile start is the whole grid's
     // global index (no wrap), so that each tile has the whole grid's coordinates.
     let exact = i64::from(grid.start[N - 1]).saturating_add(last as i64) <= i64::from(i32::MAX);
-    let (Ok(r), true) = (i32::try_from(rows), exact) else {
+    let whole = plane.checked_mul(last) == Some(out.len());
+    let offset = i32::try_from(rows)
+        .ok()
+        .filter(|_| exact && whole && rows > 0 && rows < last);
+    let Some(r) = offset else {
         fill(grid, out, grads);
         return;
     };
-    if rows == 0 || rows >= last || plane.checked_mul(last) != Some(out.len()) {
-        fill(grid, out, grads);
-        return;
-    }
     let mut offset = [0i32; N];
     offset[N - 1] = r;
     let (mut sa, mut sb) = (grid.size, grid.size);
     sa[N - 1] = rows;
     sb[N - 1] = last - rows;
     let (ta, tb) = (grid.tile([0; N], sa), grid.tile(offset, sb));
-    let (oa, ob) = out.split_at_mut(rows * plane);
-    let mut gs = grads.map(|g| g.split_at_mut(rows * plane));
-    let ga = gs.each_mut().map(|p| core::mem::take(&mut p.0));
-    let gb = gs.map(|p| p.1);
+    let ((oa, ga), (ob, gb)) = split_outputs(out, grads, rows * plane);
     rayon::join(
         || split_grid(&ta, oa, ga, k / 2, fill),
         || split_grid(&tb, ob, gb, k - k / 2, fill),
