@@ -185,7 +185,7 @@ impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
 impl Lane for f32 {
     type Bits = u32;
     /// The integer hash on 32-bit Arm (Cortex-M and the like), where the compiler keeps
-    /// scalar code scalar: `examples/firmware/tools/count.py` counts 7 to 10% fewer
+    /// scalar code scalar: `examples/firmware/tools/count.py` counts 7 to 12% fewer
     /// instructions per call on a Cortex-M4F and the functions take 15% less flash. The
     /// float hash elsewhere: on x86-64 LLVM vectorizes the float chains of the four corners
     /// (and loops around the scalar functions), which it does not do for the integer ones
