@@ -227,17 +227,27 @@ const SLABS: usize = MAX_CORNERS / 4;
 /// Most columns a block has (the per-column arrays' size; a multiple of every lane width).
 const MAX_COLS: usize = 64;
 
+/// Most samples of the last axis whose terms are computed together (a multiple of every
+/// lane width).
+const MAX_RUN: usize = 32;
+
 /// The scratch of the grid engine for one dimension: for every corner `c` of a sample's
 /// cell and every axis `k`, one word per column of a block, refreshed when the column's
 /// 2D cell changes. Word `k = 0` is the corner's signed x distance (`±f` or `±(f - 1)`, as
 /// bits); words `k >= 1` are the sign masks of the other axes' distances (bit 31 only).
-/// So a sample's corner value is loads, sign flips and the SPEC's additions, in its order.
+/// In 3D and 4D, also one word per corner and column: the corner's sum over every axis but
+/// the last (`(±dx) + (±dy)` in 3D), the same for every sample of the last axis in one
+/// lattice cell. So a sample's corner value is loads, one sign flip and the SPEC's
+/// additions, in its order.
 pub(crate) trait GridScratch {
     /// Columns per block (a multiple of every lane width, at most `MAX_COLS`).
     const COLS: usize;
     /// `2^N * N * COLS` words.
     type Words: AsMut<[u32]>;
     fn words() -> Self::Words;
+    /// `2^N * COLS` words in 3D and 4D (the partial sums), none in 1D and 2D.
+    type Sums: AsMut<[u32]>;
+    fn sums() -> Self::Sums;
 }
 
 /// Scratch arrays on a cache-line boundary, so that no vector load of them is split
@@ -271,7 +281,7 @@ impl<const K: usize> AsMut<[u32]> for Aligned<[u32; K]> {
 }
 
 macro_rules! grid_scratch {
-    ($($n:literal: $cols:literal;)*) => {$(
+    ($($n:literal: $cols:literal, $sums:literal;)*) => {$(
         impl GridScratch for Dim<$n> {
             const COLS: usize = $cols;
             type Words = Aligned<[u32; (1 << $n) * $n * $cols]>;
@@ -280,37 +290,70 @@ macro_rules! grid_scratch {
             fn words() -> Self::Words {
                 Aligned([0; (1 << $n) * $n * $cols])
             }
+            type Sums = Aligned<[u32; $sums]>;
+            #[cfg_attr(not(debug_assertions), inline(always))]
+            #[cfg_attr(debug_assertions, inline)]
+            fn sums() -> Self::Sums {
+                Aligned([0; $sums])
+            }
         }
     )*};
 }
 
-// Stack: 0.5, 2, 6 and 4 KiB of words (4D has 16 corners, so narrower blocks).
+// Stack: 0.5, 2, 6 + 2 and 4 + 1 KiB of words (4D has 16 corners, so narrower blocks).
 grid_scratch! {
-    1: 64;
-    2: 64;
-    3: 64;
-    4: 16;
+    1: 64, 0;
+    2: 64, 0;
+    3: 64, 512;
+    4: 16, 256;
 }
 
-/// The value of corner `C` at the vector of columns `v`: the signed x distance from the
-/// scratch, plus the other axes' distances signed by their masks, left to right.
+/// The value of corner `C` at the vector of columns `v` of a sample whose last-axis
+/// distances are `f` and `f1`: the corner's sum over the other axes (in 1D and 2D the
+/// signed x distance itself), plus the last axis' distance signed by its mask.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn grid_corner<L: Lane, const N: usize, const C: usize>(
     words: &[u32],
+    sums: &[u32],
     cols: usize,
     v: usize,
-    ax: &[Axis<L>; N],
+    (f, f1): (L, L),
 ) -> L {
     if C >= 1 << N {
         return L::splat(0.0);
     }
-    let mut sum = L::from_bits(L::load_bits(&words[C * N * cols + v..]));
-    for (k, a) in ax.iter().enumerate().skip(1) {
-        let d = if (C >> k) & 1 == 0 { a.f } else { a.f1 };
-        sum = sum + d.flip(L::load_bits(&words[(C * N + k) * cols + v..]));
+    let base = if N >= 3 {
+        L::from_bits(L::load_bits(&sums[C * cols + v..]))
+    } else {
+        L::from_bits(L::load_bits(&words[C * N * cols + v..]))
+    };
+    if N == 1 {
+        return base;
     }
-    sum
+    let d = if (C >> (N - 1)) & 1 == 0 { f } else { f1 };
+    base + d.flip(L::load_bits(&words[(C * N + N - 1) * cols + v..]))
+}
+
+/// The noise at the vector of columns `v` of a sample whose last-axis distances are `last`
+/// and whose fades are `s` (but x's, read from `sx`).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn grid_value<L: Lane, const N: usize>(
+    words: &[u32],
+    sums: &[u32],
+    sx: &[f32],
+    v: usize,
+    last: (L, L),
+    mut s: [L; N],
+) -> L
+where
+    Dim<N>: GridScratch,
+{
+    let block = <Dim<N> as GridScratch>::COLS;
+    s[0] = L::load(&sx[v..]);
+    let vals = per_corner!(grid_corner::<L, N>(words, sums, block, v, last));
+    kernel::interpolate::<L, N>(&s, vals)
 }
 
 /// What a grid fill stores for a vector of samples, given the noise and the old contents
@@ -330,9 +373,44 @@ impl<L> Emit<L> for Store {
     }
 }
 
+/// The axis terms of `xs` (padded to whole vectors), on lanes, into the per-sample arrays
+/// `f`, `f1`, `s` and the lattice index plus the seed offset `off`, mod 61, into `i`.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn axis_terms<L: Lane>(
+    xs: &[f32],
+    off: u32,
+    f: &mut [f32],
+    f1: &mut [f32],
+    s: &mut [f32],
+    i: &mut [u32],
+) {
+    let lanes = L::LANES;
+    let mut v = 0;
+    while v < xs.len() {
+        let a = axis(L::load(&xs[v..]));
+        a.f.store(&mut f[v..]);
+        a.f1.store(&mut f1[v..]);
+        a.s.store(&mut s[v..]);
+        let mut ia = [0f32; MAX_LANES];
+        a.i.store(&mut ia);
+        for (d, s) in i[v..].iter_mut().zip(&ia[..lanes]) {
+            *d = (*s as u32 + off) % PERIOD;
+        }
+        v += lanes;
+    }
+}
+
 /// The grid engine. For every sample, `emit.emit(noise, old)` gives the value stored over
 /// the `old` value of `out` (the noise at coordinate `coord(k, t)` on each axis `k`, with
 /// the lattice offsets `off` of a seed).
+///
+/// Per block of columns: the column terms once; then the last axis (y in 2D, z in 3D, w in
+/// 4D) in runs of samples with one lattice index, their terms on lanes; per run, each row
+/// of the middle axes (y in 3D, y and z in 4D) computes its scalar terms and, in 3D and 4D,
+/// every corner's sum over the axes before the last, and each sample of the run adds the
+/// last axis' signed distance to those sums. The 2D cells' corner words are refreshed only
+/// when a slab moves to another cell.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
@@ -344,18 +422,28 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
 ) where
     Dim<N>: GridScratch,
 {
-    let w = size[0];
-    let rows: usize = size[1..].iter().product();
-    if w == 0 || rows == 0 {
+    if size.contains(&0) {
         return;
     }
+    let w = size[0];
+    // The last axis (N >= 2) and the rows of the middle axes 1..N-1.
+    let slices = if N >= 2 { size[N - 1] } else { 1 };
+    let mid: usize = if N >= 3 {
+        size[1..N - 1].iter().product()
+    } else {
+        1
+    };
     let lanes = L::LANES;
+    let zero = L::splat(0.0);
     let block = <Dim<N> as GridScratch>::COLS;
     let mut scratch = <Dim<N> as GridScratch>::words();
     let words = scratch.as_mut();
+    let mut sum_scratch = <Dim<N> as GridScratch>::sums();
+    let sums = sum_scratch.as_mut();
     let mut col0 = 0;
     while col0 < w {
         let cols = block.min(w - col0);
+        let padded = cols.div_ceil(lanes) * lanes;
         // Per-column terms of this block, on lanes (padding columns compute x = 0).
         let (mut fx, mut f1x, mut sx, mut ix) = (
             Aligned([0f32; MAX_COLS]),
@@ -367,103 +455,178 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
         for (c, x) in xs.iter_mut().enumerate().take(cols) {
             *x = coord(0, col0 + c);
         }
+        axis_terms::<L>(
+            &xs[..padded],
+            off[0],
+            &mut fx[..],
+            &mut f1x[..],
+            &mut sx[..],
+            &mut ix,
+        );
+        let mut ent_y = [u32::MAX; SLABS];
+        let mut t0 = 0;
+        while t0 < slices {
+            // The terms of the next samples of the last axis, on lanes.
+            let n = MAX_RUN.min(slices - t0);
+            let (mut zf, mut zf1, mut zs, mut zi) = (
+                Aligned([0f32; MAX_RUN]),
+                Aligned([0f32; MAX_RUN]),
+                Aligned([0f32; MAX_RUN]),
+                [0u32; MAX_RUN],
+            );
+            if N >= 2 {
+                let mut zc = Aligned([0f32; MAX_RUN]);
+                for (j, z) in zc.iter_mut().enumerate().take(n) {
+                    *z = coord(N - 1, t0 + j);
+                }
+                let padded = n.div_ceil(lanes) * lanes;
+                axis_terms::<L>(
+                    &zc[..padded],
+                    off[N - 1],
+                    &mut zf[..],
+                    &mut zf1[..],
+                    &mut zs[..],
+                    &mut zi,
+                );
+            }
+            // Runs of samples in one lattice cell of the last axis.
+            let mut r0 = 0;
+            while r0 < n {
+                let mut r1 = r0 + 1;
+                while r1 < n && zi[r1] == zi[r0] {
+                    r1 += 1;
+                }
+                for m in 0..mid {
+                    // Per-row terms: the scalar axis terms of the middle axes, splat.
+                    let mut ax = [Axis::zero(); N];
+                    let mut idx = [0u32; 4];
+                    let mut r = m;
+                    for k in 1..N.saturating_sub(1) {
+                        let a = axis(coord(k, r % size[k]));
+                        r /= size[k];
+                        ax[k] = Axis {
+                            f: L::splat(a.f),
+                            f1: L::splat(a.f1),
+                            s: L::splat(a.s),
+                            i: zero,
+                        };
+                        idx[k] = (a.i as u32 + off[k]) % PERIOD;
+                    }
+                    if N >= 2 {
+                        idx[N - 1] = zi[r0];
+                    }
+                    refresh::<L, S, N>(&idx, &mut ent_y, &ix[..cols], &fx[..], &f1x[..], words);
+                    if N >= 3 {
+                        // Every corner's sum over the axes before the last, left to right.
+                        let mut v = 0;
+                        while v < cols {
+                            for c in 0..1 << N {
+                                let mut sum =
+                                    L::from_bits(L::load_bits(&words[c * N * block + v..]));
+                                for (k, a) in ax.iter().enumerate().take(N - 1).skip(1) {
+                                    let d = if (c >> k) & 1 == 0 { a.f } else { a.f1 };
+                                    sum = sum
+                                        + d.flip(L::load_bits(&words[(c * N + k) * block + v..]));
+                                }
+                                L::store_bits(sum.to_bits(), &mut sums[c * block + v..]);
+                            }
+                            v += lanes;
+                        }
+                    }
+                    for t in r0..r1 {
+                        let last = (L::splat(zf[t]), L::splat(zf1[t]));
+                        let mut s = [zero; N];
+                        for k in 1..N.saturating_sub(1) {
+                            s[k] = ax[k].s;
+                        }
+                        if N >= 2 {
+                            s[N - 1] = L::splat(zs[t]);
+                        }
+                        let base = ((t0 + t) * mid + m) * w + col0;
+                        let mut chunks = out[base..base + cols].chunks_exact_mut(lanes);
+                        let mut v = 0;
+                        for dst in &mut chunks {
+                            let n = grid_value::<L, N>(words, sums, &sx[..], v, last, s);
+                            emit.emit(n, L::load(dst)).store(dst);
+                            v += lanes;
+                        }
+                        let dst = chunks.into_remainder();
+                        if !dst.is_empty() {
+                            let mut tmp = [0f32; MAX_LANES];
+                            tmp[..dst.len()].copy_from_slice(dst);
+                            let n = grid_value::<L, N>(words, sums, &sx[..], v, last, s);
+                            emit.emit(n, L::load(&tmp)).store(&mut tmp);
+                            let len = dst.len();
+                            dst.copy_from_slice(&tmp[..len]);
+                        }
+                    }
+                }
+                r0 = r1;
+            }
+            t0 += n;
+        }
+        col0 += cols;
+    }
+}
+
+/// Refreshes the corner words of every slab (2D cell per corner combination of the axes
+/// 2..) whose cell moved: the y index of slab `j` is `H3 = H2(x, (y + P(z)) mod 61)`, ...,
+/// from the row's lattice indices `idx`; `ent_y` holds each slab's current y.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn refresh<L: Lane, S: CellSource, const N: usize>(
+    idx: &[u32; 4],
+    ent_y: &mut [u32; SLABS],
+    ix: &[u32],
+    fx: &[f32],
+    f1x: &[f32],
+    words: &mut [u32],
+) where
+    Dim<N>: GridScratch,
+{
+    let lanes = L::LANES;
+    let block = <Dim<N> as GridScratch>::COLS;
+    let cols = ix.len();
+    for (j, slab_y) in ent_y.iter_mut().enumerate().take(1 << N.saturating_sub(2)) {
+        let mut acc = 0;
+        for k in (2..N).rev() {
+            acc = perm(idx[k] + ((j >> (k - 2)) & 1) as u32 + acc);
+        }
+        let y = (idx[1] + acc) % PERIOD;
+        if *slab_y == y {
+            continue;
+        }
+        *slab_y = y;
+        let mut ent = Aligned([0u32; MAX_COLS]);
+        let mut last_x = u32::MAX;
+        let mut e = 0;
+        for (d, &x) in ent.iter_mut().zip(ix) {
+            if x != last_x {
+                last_x = x;
+                e = S::entry(x, y);
+            }
+            *d = e;
+        }
+        // The slab's corners: nibble `c` of the entry is corner `4j + c`.
         let mut v = 0;
         while v < cols {
-            let a = axis(L::load(&xs[v..]));
-            a.f.store(&mut fx[v..]);
-            a.f1.store(&mut f1x[v..]);
-            a.s.store(&mut sx[v..]);
-            let mut i = [0f32; MAX_LANES];
-            a.i.store(&mut i);
-            for (d, s) in ix[v..].iter_mut().zip(&i[..lanes]) {
-                *d = (*s as u32 + off[0]) % PERIOD;
+            let e = L::load_bits(&ent[v..]);
+            let (f, f1) = (L::load(&fx[v..]), L::load(&f1x[v..]));
+            for c in 0..4 {
+                let corner = 4 * j + c;
+                if corner < 1 << N {
+                    let d = if c & 1 == 0 { f } else { f1 };
+                    let base = corner * N * block + v;
+                    let sign = L::bit_to_sign(e, 4 * c as u32);
+                    L::store_bits(d.flip(sign).to_bits(), &mut words[base..]);
+                    for k in 1..N {
+                        let sign = L::bit_to_sign(e, (4 * c + k) as u32);
+                        L::store_bits(sign, &mut words[base + k * block..]);
+                    }
+                }
             }
             v += lanes;
         }
-        let mut ent_y = [u32::MAX; SLABS];
-        for row in 0..rows {
-            // Per-row terms: the scalar axis terms of axes 1.., splat on the lanes.
-            let zero = L::splat(0.0);
-            let mut ax = [Axis::zero(); N];
-            let mut idx = [0u32; 4];
-            let mut r = row;
-            for k in 1..N {
-                let a = axis(coord(k, r % size[k]));
-                r /= size[k];
-                ax[k] = Axis {
-                    f: L::splat(a.f),
-                    f1: L::splat(a.f1),
-                    s: L::splat(a.s),
-                    i: zero,
-                };
-                idx[k] = (a.i as u32 + off[k]) % PERIOD;
-            }
-            // The y index of the 2D cell of each slab (H3 = H2(x, (y + P(z)) mod 61), ...);
-            // a slab's scratch words are refreshed only when it moves to another cell.
-            for (j, slab_y) in ent_y.iter_mut().enumerate().take(1 << N.saturating_sub(2)) {
-                let mut acc = 0;
-                for k in (2..N).rev() {
-                    acc = perm(idx[k] + ((j >> (k - 2)) & 1) as u32 + acc);
-                }
-                let y = (idx[1] + acc) % PERIOD;
-                if *slab_y != y {
-                    *slab_y = y;
-                    let mut ent = Aligned([0u32; MAX_COLS]);
-                    let mut last_x = u32::MAX;
-                    let mut e = 0;
-                    for (d, &x) in ent.iter_mut().zip(&ix).take(cols) {
-                        if x != last_x {
-                            last_x = x;
-                            e = S::entry(x, y);
-                        }
-                        *d = e;
-                    }
-                    // The slab's corners: nibble `c` of the entry is corner `4j + c`.
-                    let mut v = 0;
-                    while v < cols {
-                        let e = L::load_bits(&ent[v..]);
-                        let (f, f1) = (L::load(&fx[v..]), L::load(&f1x[v..]));
-                        for c in 0..4 {
-                            let corner = 4 * j + c;
-                            if corner < 1 << N {
-                                let d = if c & 1 == 0 { f } else { f1 };
-                                let base = corner * N * block + v;
-                                let sign = L::bit_to_sign(e, 4 * c as u32);
-                                L::store_bits(d.flip(sign).to_bits(), &mut words[base..]);
-                                for k in 1..N {
-                                    let sign = L::bit_to_sign(e, (4 * c + k) as u32);
-                                    L::store_bits(sign, &mut words[base + k * block..]);
-                                }
-                            }
-                        }
-                        v += lanes;
-                    }
-                }
-            }
-            let base = row * w + col0;
-            let mut v = 0;
-            while v < cols {
-                ax[0].s = L::load(&sx[v..]);
-                let vals = per_corner!(grid_corner::<L, N>(words, block, v, &ax));
-                let mut s = [zero; N];
-                for k in 0..N {
-                    s[k] = ax[k].s;
-                }
-                let n = kernel::interpolate::<L, N>(&s, vals);
-                let dst = &mut out[base + v..base + cols];
-                if dst.len() >= lanes {
-                    emit.emit(n, L::load(dst)).store(dst);
-                } else {
-                    let mut tmp = [0f32; MAX_LANES];
-                    tmp[..dst.len()].copy_from_slice(dst);
-                    emit.emit(n, L::load(&tmp)).store(&mut tmp);
-                    let len = dst.len();
-                    dst.copy_from_slice(&tmp[..len]);
-                }
-                v += lanes;
-            }
-        }
-        col0 += cols;
     }
 }
 

@@ -477,6 +477,10 @@ pub fn main() {
         } else {
             mnoise_rows(&w, "Fractal::fill_grid2", lat2, move |o| fr.fill_grid2(&g, o).unwrap())
         });
+        if oct == 1 {
+            // The floor of any grid fill: writing the buffer alone (issue 12's baseline).
+            pend.push(bench(&w, "write only", "slice fill", None, |o| o.fill(black_box(0.5))));
+        }
         pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", lat2, move |o| {
             qn_st_grid2(oct as usize, o)
         }));
@@ -566,6 +570,9 @@ pub fn main() {
         } else {
             mnoise_rows(&w, "Fractal::fill_grid3", lat3, move |o| fr.fill_grid3(&g, o).unwrap())
         });
+        if oct == 1 {
+            pend.push(bench(&w, "write only", "slice fill", None, |o| o.fill(black_box(0.5))));
+        }
         pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", lat3, move |o| {
             qn_st_grid3(oct as usize, o)
         }));
