@@ -269,17 +269,28 @@ impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, N>
     }
 }
 
-/// An octave of a grid fill: `old + amp * term(noise)`.
+/// An octave of a grid fill: `old + amp * term(noise)`, where the first octave's `old` is
+/// 0 (not the buffer's contents) and the last octave's sum is finished (`finish(norm, lo,
+/// sum)`): the same operations as zeroing the buffer before the octaves and finishing it
+/// after them, without the two extra passes over it.
 struct Accumulate<const N: usize> {
     amp: f32,
     kind: FractalKind,
+    first: bool,
+    /// `Some((norm, lo))` for the last octave.
+    finish: Option<(f32, f32)>,
 }
 
 impl<L: Lane, const N: usize> Emit<L> for Accumulate<N> {
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn emit(&self, n: L, old: L) -> L {
-        old + L::splat(self.amp) * term::<L, N>(self.kind, n)
+        let old = if self.first { L::splat(0.0) } else { old };
+        let sum = old + L::splat(self.amp) * term::<L, N>(self.kind, n);
+        match self.finish {
+            Some((norm, lo)) => finish(norm, lo, sum),
+            None => sum,
+        }
     }
 }
 
@@ -442,24 +453,27 @@ where
         return;
     }
     let off = offsets(f.seed);
-    out.fill(0.0);
-    for (freq, amp) in f.octave_params() {
+    let (norm, lo) = f.scale(N);
+    let octaves = f.octave_params().count();
+    if octaves == 0 {
+        // The finished sum of no octaves.
+        out.fill(finish(norm, lo, 0.0));
+        return;
+    }
+    for (o, (freq, amp)) in f.octave_params().enumerate() {
         // The coordinate of an octave is the sample's coordinate times its frequency,
         // exactly as the per-point paths compute it.
         let coord = |k, t| grid.coord(k, t) * freq;
-        let emit = Accumulate::<N> { amp, kind };
+        let emit = Accumulate::<N> {
+            amp,
+            kind,
+            first: o == 0,
+            finish: (o + 1 == octaves).then_some((norm, lo)),
+        };
         match f.hash {
             HashSource::Compute => grid_engine::<L, Compute, N>(grid.size, off, out, coord, &emit),
             HashSource::Table => grid_engine::<L, Table, N>(grid.size, off, out, coord, &emit),
         }
-    }
-    let (norm, lo) = f.scale(N);
-    let mut chunks = out.chunks_exact_mut(L::LANES);
-    for c in &mut chunks {
-        finish(norm, lo, L::load(c)).store(c);
-    }
-    for v in chunks.into_remainder() {
-        *v = finish(norm, lo, *v);
     }
 }
 

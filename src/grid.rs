@@ -5,7 +5,7 @@
 use core::fmt;
 
 use crate::fill::{HashSource, NoisePoints, Points};
-use crate::hash::{CELLS, PERIOD, hash2, perm};
+use crate::hash::{PERIOD, perm};
 use crate::kernel::{self, Axis, MAX_CORNERS, axis, per_corner};
 use crate::lane::{Batch, Dim, Isa, Job, Lane, MAX_LANES};
 
@@ -197,31 +197,6 @@ impl fmt::Display for GridMismatch {
 
 impl core::error::Error for GridMismatch {}
 
-/// Where a grid fill gets the packed corner bits of a 2D cell (the layout of [`CELLS`]).
-pub(crate) trait CellSource {
-    fn entry(x: u32, y: u32) -> u32;
-}
-
-impl CellSource for kernel::Compute {
-    #[cfg_attr(not(debug_assertions), inline(always))]
-    #[cfg_attr(debug_assertions, inline)]
-    fn entry(x: u32, y: u32) -> u32 {
-        let mut e = 0;
-        for c in 0..4 {
-            e |= (hash2(x + (c & 1), y + (c >> 1)) & 0xF) << (4 * c);
-        }
-        e
-    }
-}
-
-impl CellSource for kernel::Table {
-    #[cfg_attr(not(debug_assertions), inline(always))]
-    #[cfg_attr(debug_assertions, inline)]
-    fn entry(x: u32, y: u32) -> u32 {
-        u32::from(CELLS[(x * PERIOD + y) as usize])
-    }
-}
-
 /// 2D cells per sample: one per corner combination of the axes 2.. (4 in 4D).
 const SLABS: usize = MAX_CORNERS / 4;
 /// Most columns a block has (the per-column arrays' size; a multiple of every lane width).
@@ -374,7 +349,8 @@ impl<L> Emit<L> for Store {
 }
 
 /// The axis terms of `xs` (padded to whole vectors), on lanes, into the per-sample arrays
-/// `f`, `f1`, `s` and the lattice index plus the seed offset `off`, mod 61, into `i`.
+/// `f`, `f1`, `s` and the lattice index plus the seed offset `off`, mod 61, into `i` (an
+/// integer-valued `f32`).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn axis_terms<L: Lane>(
@@ -383,7 +359,7 @@ fn axis_terms<L: Lane>(
     f: &mut [f32],
     f1: &mut [f32],
     s: &mut [f32],
-    i: &mut [u32],
+    i: &mut [f32],
 ) {
     let lanes = L::LANES;
     let mut v = 0;
@@ -395,7 +371,7 @@ fn axis_terms<L: Lane>(
         let mut ia = [0f32; MAX_LANES];
         a.i.store(&mut ia);
         for (d, s) in i[v..].iter_mut().zip(&ia[..lanes]) {
-            *d = (*s as u32 + off) % PERIOD;
+            *d = ((*s as u32 + off) % PERIOD) as f32;
         }
         v += lanes;
     }
@@ -413,7 +389,7 @@ fn axis_terms<L: Lane>(
 /// when a slab moves to another cell.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
+pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize>(
     size: [usize; N],
     off: [u32; 4],
     out: &mut [f32],
@@ -449,7 +425,7 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
             Aligned([0f32; MAX_COLS]),
             Aligned([0f32; MAX_COLS]),
             Aligned([0f32; MAX_COLS]),
-            [0u32; MAX_COLS],
+            Aligned([0f32; MAX_COLS]),
         );
         let mut xs = Aligned([0f32; MAX_COLS]);
         for (c, x) in xs.iter_mut().enumerate().take(cols) {
@@ -461,7 +437,7 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
             &mut fx[..],
             &mut f1x[..],
             &mut sx[..],
-            &mut ix,
+            &mut ix[..],
         );
         let mut ent_y = [u32::MAX; SLABS];
         let mut t0 = 0;
@@ -472,7 +448,7 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
                 Aligned([0f32; MAX_RUN]),
                 Aligned([0f32; MAX_RUN]),
                 Aligned([0f32; MAX_RUN]),
-                [0u32; MAX_RUN],
+                Aligned([0f32; MAX_RUN]),
             );
             if N >= 2 {
                 let mut zc = Aligned([0f32; MAX_RUN]);
@@ -486,7 +462,7 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
                     &mut zf[..],
                     &mut zf1[..],
                     &mut zs[..],
-                    &mut zi,
+                    &mut zi[..],
                 );
             }
             // Runs of samples in one lattice cell of the last axis.
@@ -513,13 +489,16 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
                         idx[k] = (a.i as u32 + off[k]) % PERIOD;
                     }
                     if N >= 2 {
-                        idx[N - 1] = zi[r0];
+                        idx[N - 1] = zi[r0] as u32;
                     }
-                    refresh::<L, S, N>(&idx, &mut ent_y, &ix[..cols], &fx[..], &f1x[..], words);
+                    refresh::<L, S, N>(&idx, &mut ent_y, cols, [&ix[..], &fx[..], &f1x[..]], words);
                     if N >= 3 {
                         // Every corner's sum over the axes before the last, left to right.
-                        let mut v = 0;
-                        while v < cols {
+                        for j in 0..block / lanes {
+                            let v = j * lanes;
+                            if v >= cols {
+                                break;
+                            }
                             for c in 0..1 << N {
                                 let mut sum =
                                     L::from_bits(L::load_bits(&words[c * N * block + v..]));
@@ -530,7 +509,6 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
                                 }
                                 L::store_bits(sum.to_bits(), &mut sums[c * block + v..]);
                             }
-                            v += lanes;
                         }
                     }
                     for t in r0..r1 {
@@ -543,15 +521,15 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
                             s[N - 1] = L::splat(zs[t]);
                         }
                         let base = ((t0 + t) * mid + m) * w + col0;
-                        let mut chunks = out[base..base + cols].chunks_exact_mut(lanes);
-                        let mut v = 0;
-                        for dst in &mut chunks {
-                            let n = grid_value::<L, N>(words, sums, &sx[..], v, last, s);
-                            emit.emit(n, L::load(dst)).store(dst);
-                            v += lanes;
+                        let full = cols / lanes;
+                        let (body, dst) = out[base..base + cols].split_at_mut(full * lanes);
+                        // (`j` bounded by the block, so that no load below is checked.)
+                        for (j, d) in (0..block / lanes).zip(body.chunks_exact_mut(lanes)) {
+                            let n = grid_value::<L, N>(words, sums, &sx[..], j * lanes, last, s);
+                            emit.emit(n, L::load(d)).store(d);
                         }
-                        let dst = chunks.into_remainder();
                         if !dst.is_empty() {
+                            let v = full * lanes;
                             let mut tmp = [0f32; MAX_LANES];
                             tmp[..dst.len()].copy_from_slice(dst);
                             let n = grid_value::<L, N>(words, sums, &sx[..], v, last, s);
@@ -571,22 +549,22 @@ pub(crate) fn grid_engine<L: Lane, S: CellSource, const N: usize>(
 
 /// Refreshes the corner words of every slab (2D cell per corner combination of the axes
 /// 2..) whose cell moved: the y index of slab `j` is `H3 = H2(x, (y + P(z)) mod 61)`, ...,
-/// from the row's lattice indices `idx`; `ent_y` holds each slab's current y.
+/// from the row's lattice indices `idx`; `ent_y` holds each slab's current y. The corner
+/// hashes of a vector of columns come from the batch kernel's hash (`S::corners` of the
+/// columns' 2D cells), the column terms `[ix, fx, f1x]` from the block's arrays.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn refresh<L: Lane, S: CellSource, const N: usize>(
+fn refresh<L: Lane, S: kernel::Strategy, const N: usize>(
     idx: &[u32; 4],
     ent_y: &mut [u32; SLABS],
-    ix: &[u32],
-    fx: &[f32],
-    f1x: &[f32],
+    cols: usize,
+    [ix, fx, f1x]: [&[f32]; 3],
     words: &mut [u32],
 ) where
     Dim<N>: GridScratch,
 {
     let lanes = L::LANES;
     let block = <Dim<N> as GridScratch>::COLS;
-    let cols = ix.len();
     for (j, slab_y) in ent_y.iter_mut().enumerate().take(1 << N.saturating_sub(2)) {
         let mut acc = 0;
         for k in (2..N).rev() {
@@ -597,35 +575,27 @@ fn refresh<L: Lane, S: CellSource, const N: usize>(
             continue;
         }
         *slab_y = y;
-        let mut ent = Aligned([0u32; MAX_COLS]);
-        let mut last_x = u32::MAX;
-        let mut e = 0;
-        for (d, &x) in ent.iter_mut().zip(ix) {
-            if x != last_x {
-                last_x = x;
-                e = S::entry(x, y);
+        for jv in 0..block / lanes {
+            let v = jv * lanes;
+            if v >= cols {
+                break;
             }
-            *d = e;
-        }
-        // The slab's corners: nibble `c` of the entry is corner `4j + c`.
-        let mut v = 0;
-        while v < cols {
-            let e = L::load_bits(&ent[v..]);
+            let h = S::corners::<L, 2>(&[L::load(&ix[v..]), L::splat(y as f32)]);
             let (f, f1) = (L::load(&fx[v..]), L::load(&f1x[v..]));
-            for c in 0..4 {
+            // The slab's corners: corner `c` of the 2D cell is corner `4j + c`.
+            for (c, &h) in h.iter().enumerate().take(4) {
                 let corner = 4 * j + c;
                 if corner < 1 << N {
+                    let bit = S::BASE[c];
                     let d = if c & 1 == 0 { f } else { f1 };
                     let base = corner * N * block + v;
-                    let sign = L::bit_to_sign(e, 4 * c as u32);
-                    L::store_bits(d.flip(sign).to_bits(), &mut words[base..]);
+                    L::store_bits(d.flip(L::bit_to_sign(h, bit)).to_bits(), &mut words[base..]);
                     for k in 1..N {
-                        let sign = L::bit_to_sign(e, (4 * c + k) as u32);
+                        let sign = L::bit_to_sign(h, bit + k as u32);
                         L::store_bits(sign, &mut words[base + k * block..]);
                     }
                 }
             }
-            v += lanes;
         }
     }
 }

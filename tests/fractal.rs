@@ -123,13 +123,14 @@ fn grid_paths_give_the_same_bits() {
         let g4 = Grid::new([11, 3, 3, 3])
             .with_step([0.2, 0.13, 0.5, 0.7])
             .with_origin([0.5, -1.0, 7.0, 2.0]);
-        let mut o1 = vec![0.0; 77];
+        // The buffers' old contents must not leak into any value.
+        let mut o1 = vec![f32::NAN; 77];
         f.fill_grid1(&g1, &mut o1).unwrap();
-        let mut o2 = vec![0.0; 630];
+        let mut o2 = vec![f32::NAN; 630];
         f.fill_grid2(&g2, &mut o2).unwrap();
-        let mut o3 = vec![0.0; 19 * 6 * 4];
+        let mut o3 = vec![f32::NAN; 19 * 6 * 4];
         f.fill_grid3(&g3, &mut o3).unwrap();
-        let mut o4 = vec![0.0; 11 * 27];
+        let mut o4 = vec![f32::NAN; 11 * 27];
         f.fill_grid4(&g4, &mut o4).unwrap();
         fn check<const N: usize>(f: &Fractal, g: &Grid<N>, out: &[f32]) {
             for (i, v) in out.iter().enumerate() {
