@@ -60,6 +60,10 @@ const CASES: &[&str] = &[
     "grid2 512x512 1/16 table",
     "grid3 64^3 1/16 compute",
     "grid3 64^3 1/16 table",
+    // Issue 12: a 3-octave fBm grid (lacunarity 2, as in the peer comparison) against the
+    // one-octave grid above.
+    "grid3 64^3 1/16 fBm 3 octaves compute",
+    "grid2 512x512 1/16 fBm 3 octaves compute",
     // Every hash source of the fills, per path valgrind can run and dimension (the README's
     // "Lookup vs compute" table): `fillN_with` with `limit_dispatch`.
     "source build 1D compute",
@@ -122,6 +126,21 @@ fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> u
         }
         .unwrap();
         return N;
+    }
+    if let Some(rest) = case.strip_suffix(" 1/16 fBm 3 octaves compute") {
+        let f = mnoise::Fractal::fbm(3).with_lacunarity(2.0);
+        if rest == "grid3 64^3" {
+            let g = Grid::new([64, 64, 64])
+                .with_step([1.0 / 16.0; 3])
+                .with_origin([0.25, -3.5, 7.0]);
+            f.fill_grid3(&g, &mut out[..64 * 64 * 64]).unwrap();
+            return 64 * 64 * 64;
+        }
+        let g = Grid::new([512, 512])
+            .with_step([1.0 / 16.0; 2])
+            .with_origin([0.25, -3.5]);
+        f.fill_grid2(&g, &mut out[..512 * 512]).unwrap();
+        return 512 * 512;
     }
     if case == "fill1 compute" {
         mnoise::fill1_with(HashSource::Compute, &x[..N], &mut out[..N]).unwrap();

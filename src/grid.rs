@@ -1,6 +1,7 @@
 //! Grid fills: uniform grids of samples, with the lattice coherence of a grid exploited
-//! (per-column terms once per column block, per-row terms once per row, cell hashes once
-//! per cell) and every value still equal to the scalar reference bit for bit.
+//! (column terms once per column block, the last axis in runs of one lattice cell, 2D cell
+//! hashes once per cell, in 3D and 4D each corner's sum over the axes before the last once
+//! per row of a run) and every value still equal to the scalar reference bit for bit.
 
 use core::fmt;
 

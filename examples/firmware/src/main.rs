@@ -220,11 +220,35 @@ fn main() -> ! {
             .with_step([0.1, 0.0])
             .with_origin([0.0, frame as f32 * 0.05]);
         mnoise::fill_grid2(&grid, &mut strip).unwrap();
-        for (b, v) in bytes.iter_mut().zip(&strip) {
+        for (i, (b, v)) in bytes.iter_mut().zip(&strip).enumerate() {
+            // The grid engine on this target's scalar lanes gives the point function's bits.
+            let want = mnoise::noise2(grid.coord(0, i), grid.coord(1, 0));
+            if v.to_bits() != want.to_bits() {
+                hprintln!("MISMATCH fill_grid2 frame {} pixel {}", frame, i);
+                debug::exit(debug::EXIT_FAILURE);
+            }
             *b = ((v + 1.0) * 127.5) as u8;
         }
         hprintln!("frame {}: {:?}", frame, &bytes[..12]);
     }
+    // A 3D grid (runs of z samples in one lattice cell, corner partial sums) likewise.
+    let grid = Grid::new([7, 3, 9])
+        .with_step([0.3, -0.7, 0.15])
+        .with_origin([-1.1, 2.5, 0.4]);
+    let mut vol = [0.0f32; 7 * 3 * 9];
+    mnoise::fill_grid3(&grid, &mut vol).unwrap();
+    for (i, v) in vol.iter().enumerate() {
+        let (x, y, z) = (
+            grid.coord(0, i % 7),
+            grid.coord(1, (i / 7) % 3),
+            grid.coord(2, i / 21),
+        );
+        if v.to_bits() != mnoise::noise3(x, y, z).to_bits() {
+            hprintln!("MISMATCH fill_grid3 sample {}", i);
+            debug::exit(debug::EXIT_FAILURE);
+        }
+    }
+    hprintln!("grids: 180 + 189 samples equal the point functions");
 
     // 2. The conformance vectors on every path, and through the batch fill in blocks.
     let mut checked = 0u32;
