@@ -9,8 +9,9 @@
 use crate::dispatch::{self, Avx2, Avx512, Avx512Vbmi, Native};
 use crate::fill::{BatchJob, HashSource, LengthMismatch, NoisePoints, Points, check_lengths, lens};
 use crate::fractal::{Fractal, FractalPoints};
-use crate::grid::{Grid, GridFill, GridJob, GridMismatch, RowsJob};
+use crate::grid::{GradJob, Grid, GridFill, GridJob, GridMismatch, GridScratch, RowsJob};
 use crate::lane::Batch;
+use crate::lane::Dim;
 use crate::modified::ModifiedNoise;
 
 /// The batch fill of `points` at the points of `inputs`, after the length check.
@@ -73,6 +74,29 @@ where
     grid.check_all(function, out.len(), lens(&grads))?;
     dispatch::run(RowsJob {
         points,
+        grid,
+        out,
+        grads,
+    });
+    Ok(())
+}
+
+/// The grid fill of the noise with its gradient, after the length check.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn grid_grads<const N: usize>(
+    function: &'static str,
+    noise: NoisePoints<true>,
+    grid: &Grid<N>,
+    out: &mut [f32],
+    grads: [&mut [f32]; N],
+) -> Result<(), GridMismatch>
+where
+    Dim<N>: GridScratch,
+{
+    grid.check_all(function, out.len(), lens(&grads))?;
+    dispatch::run(GradJob {
+        noise,
         grid,
         out,
         grads,
@@ -233,8 +257,9 @@ macro_rules! noise_fills {
                 along axis `k` at every sample of `grid` (layout and coordinates as [`Grid`] documents): \
                 the bits of [`ModifiedNoise::", stringify!($noise_d), "`] at each sample's coordinate.")]
             ///
-            /// Tiles reproduce the whole grid. (Evaluated row by row with the batch kernel; the
-            /// cell coherence of the value-only grid fill is not exploited here.)
+            /// Tiles reproduce the whole grid. Runs on the grid engine of the value grid fills
+            /// (the cell coherence of the grid exploited), carrying each corner's gradient
+            /// components through the interpolations.
             ///
             /// # Errors
             ///
@@ -248,7 +273,7 @@ macro_rules! noise_fills {
                 out: &mut [f32],
                 grad: [&mut [f32]; $dim],
             ) -> Result<(), GridMismatch> {
-                grid_rows(concat!("ModifiedNoise::", stringify!($grid_d)), self.points_d(), grid, out, grad)
+                grid_grads(concat!("ModifiedNoise::", stringify!($grid_d)), self.points_d(), grid, out, grad)
             }
         )*}
     };

@@ -471,8 +471,12 @@ where
             finish: (o + 1 == octaves).then_some((norm, lo)),
         };
         match f.hash {
-            HashSource::Compute => grid_engine::<L, Compute, N>(grid.size, off, out, coord, &emit),
-            HashSource::Table => grid_engine::<L, Table, N>(grid.size, off, out, coord, &emit),
+            HashSource::Compute => {
+                grid_engine::<L, Compute, N, 0>(grid.size, off, out, coord, &emit, &mut [])
+            }
+            HashSource::Table => {
+                grid_engine::<L, Table, N, 0>(grid.size, off, out, coord, &emit, &mut [])
+            }
         }
     }
 }

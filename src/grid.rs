@@ -349,8 +349,86 @@ impl<L> Emit<L> for Store {
     }
 }
 
+/// The fade's derivative `30 f^2 (f - 1)^2` with the kernel's operations
+/// ([`kernel::noise_d`]).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn fade_slope<L: Lane>(f: L, f1: L) -> L {
+    let ff1 = f * f1;
+    (ff1 * ff1) * L::splat(30.0)
+}
+
+/// Stores the first `dst.len()` lanes of `x` (all of them if `dst` is that long).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn put<L: Lane>(x: L, dst: &mut [f32]) {
+    if dst.len() >= L::LANES {
+        x.store(dst);
+    } else {
+        let mut tmp = [0f32; MAX_LANES];
+        x.store(&mut tmp);
+        let len = dst.len();
+        dst.copy_from_slice(&tmp[..len]);
+    }
+}
+
+/// Corner `C`'s gradient component on axis `k` at the vector of columns `v`: `+1` or `-1`
+/// by the corner's sign bit for that axis (as [`kernel::noise_d`] takes it from the hash).
+/// On x the scratch holds the signed distance, not the mask: the mask is the bits in which
+/// it differs from the unsigned distance `f` or `f1` (a sign flip is an exclusive or).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn grid_slope<L: Lane, const N: usize, const C: usize>(
+    words: &[u32],
+    cols: usize,
+    v: usize,
+    k: usize,
+    (f, f1): (L, L),
+) -> L {
+    if C >= 1 << N {
+        return L::splat(0.0);
+    }
+    let w = L::load_bits(&words[(C * N + k) * cols + v..]);
+    let mask = if k == 0 {
+        let d = if C & 1 == 0 { f } else { f1 };
+        L::from_bits(w).flip(d.to_bits()).to_bits()
+    } else {
+        w
+    };
+    L::splat(1.0).flip(mask)
+}
+
+/// The noise and its gradient at the vector of columns `v` (docs/SPEC.md section 5, the
+/// kernel's `interpolate_carry`): as [`grid_value`], with the fades' derivatives `ds` (but
+/// x's, read from `dsx`) and the x distances from `fx` and `f1x`.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn grid_value_d<L: Lane, const N: usize>(
+    words: &[u32],
+    sums: &[u32],
+    [sx, dsx, fx, f1x]: [&[f32]; 4],
+    v: usize,
+    last: (L, L),
+    (mut s, mut ds): ([L; N], [L; N]),
+) -> (L, [L; N])
+where
+    Dim<N>: GridScratch,
+{
+    let block = <Dim<N> as GridScratch>::COLS;
+    s[0] = L::load(&sx[v..]);
+    ds[0] = L::load(&dsx[v..]);
+    let vals = per_corner!(grid_corner::<L, N>(words, sums, block, v, last));
+    let x = (L::load(&fx[v..]), L::load(&f1x[v..]));
+    let mut g = [[L::splat(0.0); MAX_CORNERS]; N];
+    for (k, gk) in g.iter_mut().enumerate() {
+        *gk = per_corner!(grid_slope::<L, N>(words, block, v, k, x));
+    }
+    kernel::interpolate_carry::<L, N, true>(&s, &ds, vals, g)
+}
+
 /// The axis terms of `xs` (padded to whole vectors), on lanes, into the per-sample arrays
-/// `f`, `f1`, `s` and the lattice index plus the seed offset `off`, mod 61, into `i` (an
+/// `f`, `f1`, `s`, the fade's derivative `ds` (`30 f^2 (f - 1)^2`, as the kernel computes
+/// it) and the lattice index plus the seed offset `off`, mod 61, into `i` (an
 /// integer-valued `f32`).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
@@ -360,6 +438,7 @@ fn axis_terms<L: Lane>(
     f: &mut [f32],
     f1: &mut [f32],
     s: &mut [f32],
+    ds: &mut [f32],
     i: &mut [f32],
 ) {
     let lanes = L::LANES;
@@ -369,6 +448,7 @@ fn axis_terms<L: Lane>(
         a.f.store(&mut f[v..]);
         a.f1.store(&mut f1[v..]);
         a.s.store(&mut s[v..]);
+        fade_slope(a.f, a.f1).store(&mut ds[v..]);
         let mut ia = [0f32; MAX_LANES];
         a.i.store(&mut ia);
         for (d, s) in i[v..].iter_mut().zip(&ia[..lanes]) {
@@ -390,12 +470,13 @@ fn axis_terms<L: Lane>(
 /// when a slab moves to another cell.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize>(
+pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
     size: [usize; N],
     off: [u32; 4],
     out: &mut [f32],
     coord: impl Fn(usize, usize) -> f32,
     emit: &impl Emit<L>,
+    grads: &mut [&mut [f32]; G],
 ) where
     Dim<N>: GridScratch,
 {
@@ -422,7 +503,8 @@ pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize>(
         let cols = block.min(w - col0);
         let padded = cols.div_ceil(lanes) * lanes;
         // Per-column terms of this block, on lanes (padding columns compute x = 0).
-        let (mut fx, mut f1x, mut sx, mut ix) = (
+        let (mut fx, mut f1x, mut sx, mut dsx, mut ix) = (
+            Aligned([0f32; MAX_COLS]),
             Aligned([0f32; MAX_COLS]),
             Aligned([0f32; MAX_COLS]),
             Aligned([0f32; MAX_COLS]),
@@ -438,6 +520,7 @@ pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize>(
             &mut fx[..],
             &mut f1x[..],
             &mut sx[..],
+            &mut dsx[..],
             &mut ix[..],
         );
         let mut ent_y = [u32::MAX; SLABS];
@@ -445,7 +528,8 @@ pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize>(
         while t0 < slices {
             // The terms of the next samples of the last axis, on lanes.
             let n = MAX_RUN.min(slices - t0);
-            let (mut zf, mut zf1, mut zs, mut zi) = (
+            let (mut zf, mut zf1, mut zs, mut zds, mut zi) = (
+                Aligned([0f32; MAX_RUN]),
                 Aligned([0f32; MAX_RUN]),
                 Aligned([0f32; MAX_RUN]),
                 Aligned([0f32; MAX_RUN]),
@@ -463,6 +547,7 @@ pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize>(
                     &mut zf[..],
                     &mut zf1[..],
                     &mut zs[..],
+                    &mut zds[..],
                     &mut zi[..],
                 );
             }
@@ -476,11 +561,13 @@ pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize>(
                 for m in 0..mid {
                     // Per-row terms: the scalar axis terms of the middle axes, splat.
                     let mut ax = [Axis::zero(); N];
+                    let mut ds = [zero; N];
                     let mut idx = [0u32; 4];
                     let mut r = m;
                     for k in 1..N.saturating_sub(1) {
                         let a = axis(coord(k, r % size[k]));
                         r /= size[k];
+                        ds[k] = L::splat(fade_slope(a.f, a.f1));
                         ax[k] = Axis {
                             f: L::splat(a.f),
                             f1: L::splat(a.f1),
@@ -522,6 +609,26 @@ pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize>(
                             s[N - 1] = L::splat(zs[t]);
                         }
                         let base = ((t0 + t) * mid + m) * w + col0;
+                        if G > 0 {
+                            // With the gradient: values and gradients stored, no `emit`.
+                            if N >= 2 {
+                                ds[N - 1] = L::splat(zds[t]);
+                            }
+                            let x = [&sx[..], &dsx[..], &fx[..], &f1x[..]];
+                            for j in 0..block / lanes {
+                                let v = j * lanes;
+                                if v >= cols {
+                                    break;
+                                }
+                                let (n, g) = grid_value_d::<L, N>(words, sums, x, v, last, (s, ds));
+                                let end = base + cols.min(v + lanes);
+                                put(n, &mut out[base + v..end]);
+                                for (gk, dst) in g.iter().zip(grads.iter_mut()) {
+                                    put(*gk, &mut dst[base + v..end]);
+                                }
+                            }
+                            continue;
+                        }
                         let full = cols / lanes;
                         let (body, dst) = out[base..base + cols].split_at_mut(full * lanes);
                         // (`j` bounded by the block, so that no load below is checked.)
@@ -618,9 +725,11 @@ where
         let (size, off) = (grid.size, self.off);
         match self.hash {
             HashSource::Compute => {
-                grid_engine::<L, kernel::Compute, N>(size, off, out, coord, &Store)
+                grid_engine::<L, kernel::Compute, N, 0>(size, off, out, coord, &Store, &mut [])
             }
-            HashSource::Table => grid_engine::<L, kernel::Table, N>(size, off, out, coord, &Store),
+            HashSource::Table => {
+                grid_engine::<L, kernel::Table, N, 0>(size, off, out, coord, &Store, &mut [])
+            }
         }
     }
 }
@@ -638,6 +747,47 @@ impl<I: Isa, S: GridFill<N>, const N: usize> Job<I> for GridJob<'_, S, N> {
     #[cfg_attr(debug_assertions, inline)]
     fn run(self) {
         self.source.run::<I::Grid>(self.grid, self.out);
+    }
+}
+
+/// A grid fill of the noise with its gradient whose lengths were checked, on the grid
+/// lanes of the instruction set it runs on: the grid engine, carrying every corner's
+/// gradient components through the interpolations as the kernel does.
+pub(crate) struct GradJob<'a, const N: usize> {
+    pub(crate) noise: NoisePoints<true>,
+    pub(crate) grid: &'a Grid<N>,
+    pub(crate) out: &'a mut [f32],
+    pub(crate) grads: [&'a mut [f32]; N],
+}
+
+impl<I: Isa, const N: usize> Job<I> for GradJob<'_, N>
+where
+    Dim<N>: GridScratch,
+{
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn run(mut self) {
+        let grid = self.grid;
+        let coord = |k, t| grid.coord(k, t);
+        let (size, off, out) = (grid.size, self.noise.off, self.out);
+        match self.noise.hash {
+            HashSource::Compute => grid_engine::<I::Grid, kernel::Compute, N, N>(
+                size,
+                off,
+                out,
+                coord,
+                &Store,
+                &mut self.grads,
+            ),
+            HashSource::Table => grid_engine::<I::Grid, kernel::Table, N, N>(
+                size,
+                off,
+                out,
+                coord,
+                &Store,
+                &mut self.grads,
+            ),
+        }
     }
 }
 

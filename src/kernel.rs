@@ -339,7 +339,7 @@ pub(crate) fn interpolate<L: Lane, const N: usize>(s: &[L; N], v: [L; MAX_CORNER
 /// axis `a` interpolated). Without `D` the gradient terms are not computed at all.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn interpolate_carry<L: Lane, const N: usize, const D: bool>(
+pub(crate) fn interpolate_carry<L: Lane, const N: usize, const D: bool>(
     s: &[L; N],
     ds: &[L; N],
     mut v: [L; MAX_CORNERS],

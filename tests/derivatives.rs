@@ -434,6 +434,65 @@ fn grids_with_derivatives() {
     }
 }
 
+/// A random grid: sizes from 1 to `max[k]` on axis `k`, steps
+/// with long runs in one lattice cell (1/16, 1/997, 0) and short ones, origins from every
+/// distribution of `Rng::coord` (NaN, infinities, huge values), random tile starts.
+fn random_grid<const N: usize>(rng: &mut Rng, max: [usize; N]) -> Grid<N> {
+    let mut g = Grid::new([1; N]);
+    for (k, max) in max.into_iter().enumerate() {
+        g.origin[k] = match rng.next_u64() % 3 {
+            0 => rng.coord(),
+            1 => (rng.next_u64() % 200) as f32 - 100.0,
+            _ => ((rng.next_u64() % 100_000) as f32 - 50_000.0) / 64.0,
+        };
+        g.step[k] = [1.0 / 16.0, 0.37, -0.11, 1.0 / 997.0, 3.5, 0.0][rng.next_u64() as usize % 6];
+        g.start[k] = (rng.next_u64() % 2000) as i32 - 1000;
+        g.size[k] = 1 + (rng.next_u64() % max as u64) as usize;
+    }
+    g
+}
+
+/// Random grids with derivatives, in every dimension, seeds and both hash sources: every
+/// sample's value and gradient equal the scalar reference at its coordinate.
+#[test]
+fn random_grids_with_derivatives() {
+    macro_rules! check {
+        ($rng:ident, $n:ident, $seed:ident, $dim:literal, $max:expr, $fill:ident) => {{
+            let g = random_grid::<$dim>(&mut $rng, $max);
+            let len = g.len().unwrap();
+            let mut v = vec![f32::NAN; len];
+            let mut d: [Vec<f32>; $dim] = std::array::from_fn(|_| vec![f32::NAN; len]);
+            $n.$fill(&g, &mut v, d.each_mut().map(|x| &mut x[..]))
+                .unwrap();
+            for i in 0..len {
+                let mut r = i;
+                let mut p = [0f32; $dim];
+                for k in 0..$dim {
+                    p[k] = g.coord(k, r % g.size[k]);
+                    r /= g.size[k];
+                }
+                let mut got = vec![v[i]];
+                got.extend(d.iter().map(|x| x[i]));
+                let what = format!("{} {g:?} sample {i}", stringify!($fill));
+                assert_out(&what, &got, &reference_out($seed, &p));
+            }
+        }};
+    }
+    let mut rng = Rng(0x6D2);
+    for round in 0..12 {
+        let seed = [0u32, 77, 0xDEAD_BEEF][round % 3];
+        for h in [HashSource::Compute, HashSource::Table] {
+            let n = ModifiedNoise::new(seed).with_hash(h);
+            // Widths past one column block (64 columns; 16 in 4D) and lengths of the last
+            // axis past one run of its terms (32 samples).
+            check!(rng, n, seed, 1, [300], fill_grid1_d);
+            check!(rng, n, seed, 2, [150, 80], fill_grid2_d);
+            check!(rng, n, seed, 3, [150, 6, 40], fill_grid3_d);
+            check!(rng, n, seed, 4, [40, 3, 4, 40], fill_grid4_d);
+        }
+    }
+}
+
 /// Mismatched lengths are refused with an error naming every slice; nothing is written.
 #[test]
 fn derivative_fill_errors() {

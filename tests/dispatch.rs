@@ -102,9 +102,23 @@ fn fractal_fills(rng: &mut Rng, what: Dispatch) {
             };
             f.fill_grid3(&g3, &mut o3).unwrap();
             f.fill_grid3_d(&g3, &mut d3, [a, b, c]).unwrap();
+            let mut d2 = vec![0.0; 37 * 5];
+            let mut gr2 = vec![vec![0.0; 37 * 5]; 2];
+            let [gx, gy] = &mut gr2[..] else {
+                unreachable!()
+            };
+            f.fill_grid2_d(&g2, &mut d2, [gx, gy]).unwrap();
             for (i, v) in o2.iter().enumerate() {
                 let p = [g2.coord(0, i % 37), g2.coord(1, i / 37)];
                 assert!(same_bits(*v, scalar(&f, 2, &p)), "{what:?} {f:?} grid2 {i}");
+                let (v, d) = eval_d::<f32>(&f, 2, &p);
+                assert!(same_bits(d2[i], v), "{what:?} {f:?} grid2_d {i}");
+                for k in 0..2 {
+                    assert!(
+                        same_bits(gr2[k][i], d[k]),
+                        "{what:?} {f:?} grid2_d d/d{k} {i}"
+                    );
+                }
             }
             for i in 0..o3.len() {
                 let p = [

@@ -248,7 +248,29 @@ fn main() -> ! {
             debug::exit(debug::EXIT_FAILURE);
         }
     }
-    hprintln!("grids: 180 + 189 samples equal the point functions");
+    // And the same 3D grid with its gradient.
+    let (mut gx, mut gy, mut gz) = ([0.0f32; 189], [0.0f32; 189], [0.0f32; 189]);
+    ModifiedNoise::default()
+        .fill_grid3_d(&grid, &mut vol, [&mut gx, &mut gy, &mut gz])
+        .unwrap();
+    for i in 0..vol.len() {
+        let (x, y, z) = (
+            grid.coord(0, i % 7),
+            grid.coord(1, (i / 7) % 3),
+            grid.coord(2, i / 21),
+        );
+        let (v, g) = mnoise::noise3_d(x, y, z);
+        let got = [vol[i], gx[i], gy[i], gz[i]];
+        if got
+            .iter()
+            .zip([v, g[0], g[1], g[2]])
+            .any(|(a, b)| a.to_bits() != b.to_bits())
+        {
+            hprintln!("MISMATCH fill_grid3_d sample {}", i);
+            debug::exit(debug::EXIT_FAILURE);
+        }
+    }
+    hprintln!("grids: 180 + 189 samples (and 189 gradients) equal the point functions");
 
     // 2. The conformance vectors on every path, and through the batch fill in blocks.
     let mut checked = 0u32;
