@@ -210,27 +210,11 @@ fn cases(text: &str, dim: usize, outs: usize) -> impl Iterator<Item = ([f32; 4],
         })
 }
 
-#[entry]
-fn main() -> ! {
-    // 1. An LED strip: 60 pixels, brightness 0..=255, three frames of drifting noise.
-    let mut strip = [0.0f32; 60];
-    let mut bytes = [0u8; 60];
-    for frame in 0..3 {
-        let grid = Grid::new([60, 1])
-            .with_step([0.1, 0.0])
-            .with_origin([0.0, frame as f32 * 0.05]);
-        mnoise::fill_grid2(&grid, &mut strip).unwrap();
-        for (i, (b, v)) in bytes.iter_mut().zip(&strip).enumerate() {
-            // The grid engine on this target's scalar lanes gives the point function's bits.
-            let want = mnoise::noise2(grid.coord(0, i), grid.coord(1, 0));
-            if v.to_bits() != want.to_bits() {
-                hprintln!("MISMATCH fill_grid2 frame {} pixel {}", frame, i);
-                debug::exit(debug::EXIT_FAILURE);
-            }
-            *b = ((v + 1.0) * 127.5) as u8;
-        }
-        hprintln!("frame {}: {:?}", frame, &bytes[..12]);
-    }
+/// A 3D grid (runs of z samples in one lattice cell, corner partial sums), with and without
+/// its gradient, against the point functions. Not inlined, so that its stack frame (the 3D
+/// grid scratch) is its own and `main`'s stays that of the 2D strip.
+#[inline(never)]
+fn check_grid3() {
     // A 3D grid (runs of z samples in one lattice cell, corner partial sums) likewise.
     let grid = Grid::new([7, 3, 9])
         .with_step([0.3, -0.7, 0.15])
@@ -270,6 +254,30 @@ fn main() -> ! {
             debug::exit(debug::EXIT_FAILURE);
         }
     }
+}
+
+#[entry]
+fn main() -> ! {
+    // 1. An LED strip: 60 pixels, brightness 0..=255, three frames of drifting noise.
+    let mut strip = [0.0f32; 60];
+    let mut bytes = [0u8; 60];
+    for frame in 0..3 {
+        let grid = Grid::new([60, 1])
+            .with_step([0.1, 0.0])
+            .with_origin([0.0, frame as f32 * 0.05]);
+        mnoise::fill_grid2(&grid, &mut strip).unwrap();
+        for (i, (b, v)) in bytes.iter_mut().zip(&strip).enumerate() {
+            // The grid engine on this target's scalar lanes gives the point function's bits.
+            let want = mnoise::noise2(grid.coord(0, i), grid.coord(1, 0));
+            if v.to_bits() != want.to_bits() {
+                hprintln!("MISMATCH fill_grid2 frame {} pixel {}", frame, i);
+                debug::exit(debug::EXIT_FAILURE);
+            }
+            *b = ((v + 1.0) * 127.5) as u8;
+        }
+        hprintln!("frame {}: {:?}", frame, &bytes[..12]);
+    }
+    check_grid3();
     hprintln!("grids: 180 + 189 samples (and 189 gradients) equal the point functions");
 
     // 2. The conformance vectors on every path, and through the batch fill in blocks.
