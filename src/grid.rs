@@ -468,6 +468,10 @@ fn axis_terms<L: Lane>(
 /// every corner's sum over the axes before the last, and each sample of the run adds the
 /// last axis' signed distance to those sums. The 2D cells' corner words are refreshed only
 /// when a slab moves to another cell.
+///
+/// With `G = N` gradient outputs `grads`, each sample's gradient is computed with its value
+/// (the corners' gradient components carried through the interpolations, as the kernel
+/// does) and both are stored; `emit` is not used then. With `G = 0`, `grads` is empty.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
