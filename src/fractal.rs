@@ -1,7 +1,7 @@
 //! Fractal sums of octaves: fBm, turbulence and ridged noise, on every path.
 
 use crate::fill::{HashSource, PointField, Points, fill_points};
-use crate::grid::{Emit, Grid, GridFill, GridScratch, grid_chunks, grid_engine};
+use crate::grid::{Emit, Grid, GridFill, GridScratch, grid_chunks, grid_fill};
 use crate::hash::offsets;
 use crate::kernel::{self, Compute, Table};
 use crate::lane::{Dim, Lane};
@@ -470,14 +470,7 @@ where
             first: o == 0,
             finish: (o + 1 == octaves).then_some((norm, lo)),
         };
-        match f.hash {
-            HashSource::Compute => {
-                grid_engine::<L, Compute, N, 0>(grid.size, off, out, coord, &emit, &mut [])
-            }
-            HashSource::Table => {
-                grid_engine::<L, Table, N, 0>(grid.size, off, out, coord, &emit, &mut [])
-            }
-        }
+        grid_fill::<L, N, 0>(f.hash, grid.size, off, out, coord, &emit, &mut []);
     }
 }
 

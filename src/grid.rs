@@ -7,7 +7,7 @@ use core::fmt;
 
 use crate::fill::{HashSource, NoisePoints, Points};
 use crate::hash::{PERIOD, perm};
-use crate::kernel::{self, Axis, MAX_CORNERS, axis, per_corner};
+use crate::kernel::{self, Axis, MAX_CORNERS, axis, fade_slope, per_corner};
 use crate::lane::{Batch, Dim, Isa, Job, Lane, MAX_LANES};
 
 /// A uniform grid of `N`-dimensional sample points.
@@ -349,15 +349,6 @@ impl<L> Emit<L> for Store {
     }
 }
 
-/// The fade's derivative `30 f^2 (f - 1)^2` with the kernel's operations
-/// ([`kernel::noise_d`]).
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn fade_slope<L: Lane>(f: L, f1: L) -> L {
-    let ff1 = f * f1;
-    (ff1 * ff1) * L::splat(30.0)
-}
-
 /// Stores the first `dst.len()` lanes of `x` (all of them if `dst` is that long).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
@@ -474,7 +465,7 @@ fn axis_terms<L: Lane>(
 /// does) and both are stored; `emit` is not used then. With `G = 0`, `grads` is empty.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
+fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
     size: [usize; N],
     off: [u32; 4],
     out: &mut [f32],
@@ -659,6 +650,31 @@ pub(crate) fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G:
     }
 }
 
+/// [`grid_engine`] with the hash of `hash` (the one place a grid fill picks its
+/// [`kernel::Strategy`]).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
+    hash: HashSource,
+    size: [usize; N],
+    off: [u32; 4],
+    out: &mut [f32],
+    coord: impl Fn(usize, usize) -> f32,
+    emit: &impl Emit<L>,
+    grads: &mut [&mut [f32]; G],
+) where
+    Dim<N>: GridScratch,
+{
+    match hash {
+        HashSource::Compute => {
+            grid_engine::<L, kernel::Compute, N, G>(size, off, out, coord, emit, grads)
+        }
+        HashSource::Table => {
+            grid_engine::<L, kernel::Table, N, G>(size, off, out, coord, emit, grads)
+        }
+    }
+}
+
 /// Refreshes the corner words of every slab (2D cell per corner combination of the axes
 /// 2..) whose cell moved: the y index of slab `j` is `H3 = H2(x, (y + P(z)) mod 61)`, ...,
 /// from the row's lattice indices `idx`; `ent_y` holds each slab's current y. The corner
@@ -726,15 +742,7 @@ where
     #[cfg_attr(debug_assertions, inline)]
     fn run<L: Lane>(&self, grid: &Grid<N>, out: &mut [f32]) {
         let coord = |k, t| grid.coord(k, t);
-        let (size, off) = (grid.size, self.off);
-        match self.hash {
-            HashSource::Compute => {
-                grid_engine::<L, kernel::Compute, N, 0>(size, off, out, coord, &Store, &mut [])
-            }
-            HashSource::Table => {
-                grid_engine::<L, kernel::Table, N, 0>(size, off, out, coord, &Store, &mut [])
-            }
-        }
+        grid_fill::<L, N, 0>(self.hash, grid.size, self.off, out, coord, &Store, &mut []);
     }
 }
 
@@ -773,25 +781,16 @@ where
     fn run(mut self) {
         let grid = self.grid;
         let coord = |k, t| grid.coord(k, t);
-        let (size, off, out) = (grid.size, self.noise.off, self.out);
-        match self.noise.hash {
-            HashSource::Compute => grid_engine::<I::Grid, kernel::Compute, N, N>(
-                size,
-                off,
-                out,
-                coord,
-                &Store,
-                &mut self.grads,
-            ),
-            HashSource::Table => grid_engine::<I::Grid, kernel::Table, N, N>(
-                size,
-                off,
-                out,
-                coord,
-                &Store,
-                &mut self.grads,
-            ),
-        }
+        let (hash, off) = (self.noise.hash, self.noise.off);
+        grid_fill::<I::Grid, N, N>(
+            hash,
+            grid.size,
+            off,
+            self.out,
+            coord,
+            &Store,
+            &mut self.grads,
+        );
     }
 }
 

@@ -286,11 +286,18 @@ pub(crate) fn noise_d<L: Lane, S: Strategy, const N: usize>(
     let (mut s, mut ds) = ([zero; N], [zero; N]);
     for k in 0..N {
         s[k] = ax[k].s;
-        // The fade's derivative 30 f^2 (f - 1)^2.
-        let ff1 = ax[k].f * ax[k].f1;
-        ds[k] = (ff1 * ff1) * L::splat(30.0);
+        ds[k] = fade_slope(ax[k].f, ax[k].f1);
     }
     interpolate_carry::<L, N, true>(&s, &ds, v, g)
+}
+
+/// The fade's derivative `30 f^2 (f - 1)^2`, from `f` and `f1 = f - 1` (the kernel's
+/// operations for every path with a gradient, the grid engine's too).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+pub(crate) fn fade_slope<L: Lane>(f: L, f1: L) -> L {
+    let ff1 = f * f1;
+    (ff1 * ff1) * L::splat(30.0)
 }
 
 /// Corner `C`'s gradient component on axis `k`: `+1` or `-1` by its hash bit (the derivative
