@@ -58,12 +58,19 @@ const CASES: &[&str] = &[
     "grid3 64^3 1/16 deriv compute",
     "grid2 512x512 1/16 compute",
     "grid2 512x512 1/16 table",
+    "grid2 512x512 1/8 compute",
+    "grid2 512x512 1/4 compute",
     "grid3 64^3 1/16 compute",
     "grid3 64^3 1/16 table",
+    "grid3 64^3 1/8 compute",
+    "grid3 64^3 1/4 compute",
     // Issue 12: a 3-octave fBm grid (lacunarity 2, as in the peer comparison) against the
     // one-octave grid above.
     "grid3 64^3 1/16 fBm 3 octaves compute",
     "grid2 512x512 1/16 fBm 3 octaves compute",
+    // Their gradient grids (`Fractal::fill_gridN_d`).
+    "grid3 64^3 1/16 fBm 3 octaves deriv",
+    "grid2 512x512 1/16 fBm 3 octaves deriv",
     // Every hash source of the fills, per path valgrind can run and dimension (the README's
     // "Lookup vs compute" table): `fillN_with` with `limit_dispatch`.
     "source build 1D compute",
@@ -127,19 +134,33 @@ fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> u
         .unwrap();
         return N;
     }
-    if let Some(rest) = case.strip_suffix(" 1/16 fBm 3 octaves compute") {
+    if let Some((rest, what)) = case.split_once(" 1/16 fBm 3 octaves ") {
         let f = mnoise::Fractal::fbm(3).with_lacunarity(2.0);
+        let deriv = what == "deriv";
+        let [a, b, c] = g;
         if rest == "grid3 64^3" {
             let g = Grid::new([64, 64, 64])
                 .with_step([1.0 / 16.0; 3])
                 .with_origin([0.25, -3.5, 7.0]);
-            f.fill_grid3(&g, &mut out[..64 * 64 * 64]).unwrap();
-            return 64 * 64 * 64;
+            let m = 64 * 64 * 64;
+            if deriv {
+                f.fill_grid3_d(&g, &mut out[..m], [&mut a[..m], &mut b[..m], &mut c[..m]])
+                    .unwrap();
+            } else {
+                f.fill_grid3(&g, &mut out[..m]).unwrap();
+            }
+            return m;
         }
         let g = Grid::new([512, 512])
             .with_step([1.0 / 16.0; 2])
             .with_origin([0.25, -3.5]);
-        f.fill_grid2(&g, &mut out[..512 * 512]).unwrap();
+        let m = 512 * 512;
+        if deriv {
+            f.fill_grid2_d(&g, &mut out[..m], [&mut a[..m], &mut b[..m]])
+                .unwrap();
+        } else {
+            f.fill_grid2(&g, &mut out[..m]).unwrap();
+        }
         return 512 * 512;
     }
     if case == "fill1 compute" {
@@ -301,11 +322,18 @@ fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> u
             } else {
                 HashSource::Compute
             };
+            // The step: 1/16, or 1/8 and 1/4 (the steps of the fBm cases' second and
+            // third octaves, to set those cases against the sum of their octaves).
+            let step = match grid.split(' ').nth(1) {
+                Some("1/8") => 1.0 / 8.0,
+                Some("1/4") => 1.0 / 4.0,
+                _ => 1.0 / 16.0,
+            };
             if grid.starts_with("512x512") {
                 mnoise::fill_grid2_with(
                     h,
                     &Grid::new([512, 512])
-                        .with_step([1.0 / 16.0; 2])
+                        .with_step([step; 2])
                         .with_origin([0.25, -3.5]),
                     &mut out[..512 * 512],
                 )
@@ -315,7 +343,7 @@ fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> u
                 mnoise::fill_grid3_with(
                     h,
                     &Grid::new([64, 64, 64])
-                        .with_step([1.0 / 16.0; 3])
+                        .with_step([step; 3])
                         .with_origin([0.25, -3.5, 7.0]),
                     &mut out[..64 * 64 * 64],
                 )

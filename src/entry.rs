@@ -9,7 +9,7 @@
 use crate::dispatch::{self, Avx2, Avx512, Avx512Vbmi, Native};
 use crate::fill::{BatchJob, HashSource, LengthMismatch, NoisePoints, Points, check_lengths, lens};
 use crate::fractal::{Fractal, FractalPoints};
-use crate::grid::{GradJob, Grid, GridFill, GridJob, GridMismatch, GridScratch, RowsJob};
+use crate::grid::{GradFill, GradJob, Grid, GridFill, GridJob, GridMismatch, GridScratch};
 use crate::lane::Batch;
 use crate::lane::Dim;
 use crate::modified::ModifiedNoise;
@@ -54,39 +54,13 @@ fn grid_values<S: GridFill<N>, const N: usize>(
     Ok(())
 }
 
-/// The grid fill with a gradient of `points` (row by row through the batch fill), after
-/// the length check.
+/// The grid fill with a gradient of `source` (the noise or a fractal), after the length
+/// check.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn grid_rows<P: Points<N, N>, const N: usize>(
+fn grid_grads<S: GradFill<N>, const N: usize>(
     function: &'static str,
-    points: P,
-    grid: &Grid<N>,
-    out: &mut [f32],
-    grads: [&mut [f32]; N],
-) -> Result<(), GridMismatch>
-where
-    Native: Batch<N, N>,
-    Avx2: Batch<N, N>,
-    Avx512: Batch<N, N>,
-    Avx512Vbmi: Batch<N, N>,
-{
-    grid.check_all(function, out.len(), lens(&grads))?;
-    dispatch::run(RowsJob {
-        points,
-        grid,
-        out,
-        grads,
-    });
-    Ok(())
-}
-
-/// The grid fill of the noise with its gradient, after the length check.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn grid_grads<const N: usize>(
-    function: &'static str,
-    noise: NoisePoints<true>,
+    source: S,
     grid: &Grid<N>,
     out: &mut [f32],
     grads: [&mut [f32]; N],
@@ -96,7 +70,7 @@ where
 {
     grid.check_all(function, out.len(), lens(&grads))?;
     dispatch::run(GradJob {
-        noise,
+        source,
         grid,
         out,
         grads,
@@ -349,7 +323,7 @@ macro_rules! fractal_fills {
                 out: &mut [f32],
                 grad: [&mut [f32]; $dim],
             ) -> Result<(), GridMismatch> {
-                grid_rows(concat!("Fractal::", stringify!($grid_d)), FractalPoints::<true>(self), grid, out, grad)
+                grid_grads(concat!("Fractal::", stringify!($grid_d)), FractalPoints::<true>(self), grid, out, grad)
             }
         )*}
     };

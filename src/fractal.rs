@@ -1,7 +1,7 @@
 //! Fractal sums of octaves: fBm, turbulence and ridged noise, on every path.
 
 use crate::fill::{HashSource, PointField, Points, fill_points};
-use crate::grid::{Emit, Grid, GridFill, GridScratch, grid_chunks, grid_fill};
+use crate::grid::{Emit, GradFill, Grid, GridFill, GridScratch, grid_chunks, grid_fill};
 use crate::hash::offsets;
 use crate::kernel::{self, Compute, Table};
 use crate::lane::{Dim, Lane};
@@ -269,19 +269,25 @@ impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, N>
     }
 }
 
-/// An octave of a grid fill: `old + amp * term(noise)`, where the first octave's `old` is
-/// 0 (not the buffer's contents) and the last octave's sum is finished (`finish(norm, lo,
-/// sum)`): the same operations as zeroing the buffer before the octaves and finishing it
-/// after them, without the two extra passes over it.
-struct Accumulate<const N: usize> {
+/// An octave of a grid fill: `old + amp * term(noise)` (and, with the gradient, `old_g +
+/// c * term'(noise) g`, or for `DampedFbm` the accumulated octave gradients `D` in the
+/// gradient outputs), where the first octave's `old` is 0 (not the buffer's contents) and
+/// the last octave's sum is finished (`finish(norm, lo, sum)`, the gradient times `norm`,
+/// NaN for `DampedFbm`): the same operations as [`eval_carry`]'s with the buffers zeroed
+/// before the octaves and finished after them, without the two extra passes over them.
+struct Octave {
     amp: f32,
+    /// `amp * freq`.
+    c: f32,
     kind: FractalKind,
     first: bool,
     /// `Some((norm, lo))` for the last octave.
     finish: Option<(f32, f32)>,
 }
 
-impl<L: Lane, const N: usize> Emit<L> for Accumulate<N> {
+impl<L: Lane, const N: usize> Emit<L, N> for Octave {
+    /// (Not for `DampedFbm`, whose value grid runs on the batch path: its term needs the
+    /// gradients.)
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn emit(&self, n: L, old: L) -> L {
@@ -290,6 +296,60 @@ impl<L: Lane, const N: usize> Emit<L> for Accumulate<N> {
         match self.finish {
             Some((norm, lo)) => finish(norm, lo, sum),
             None => sum,
+        }
+    }
+
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn emit_d(&self, n: L, g: [L; N], old: L, mut old_g: [L; N]) -> (L, [L; N]) {
+        let zero = L::splat(0.0);
+        let old = if self.first {
+            old_g = [zero; N];
+            zero
+        } else {
+            old
+        };
+        if self.kind == FractalKind::DampedFbm {
+            // `old_g` holds `D`, the octave gradients so far.
+            let mut dd = zero;
+            for k in 0..N {
+                old_g[k] = old_g[k] + g[k];
+                dd = if k == 0 {
+                    old_g[0] * old_g[0]
+                } else {
+                    dd + old_g[k] * old_g[k]
+                };
+            }
+            let sum = old + L::splat(self.amp) * (n / (L::splat(1.0) + dd));
+            return match self.finish {
+                Some((norm, lo)) => (finish(norm, lo, sum), [L::splat(f32::NAN); N]),
+                None => (sum, old_g),
+            };
+        }
+        let sum = old + L::splat(self.amp) * term::<L, N>(self.kind, n);
+        let sign = L::bit_to_sign(n.to_bits(), 31);
+        let c = if self.kind == FractalKind::Ridged {
+            let r = L::splat(1.0) - n.abs() * L::splat(2.0 / N as f32);
+            L::splat(self.c) * (r * L::splat(-2.0 * (2.0 / N as f32)))
+        } else {
+            L::splat(self.c)
+        };
+        for k in 0..N {
+            let gk = if self.kind == FractalKind::Fbm {
+                g[k]
+            } else {
+                g[k].flip(sign)
+            };
+            old_g[k] = old_g[k] + c * gk;
+        }
+        match self.finish {
+            Some((norm, lo)) => {
+                for d in &mut old_g {
+                    *d = *d * L::splat(norm);
+                }
+                (finish(norm, lo, sum), old_g)
+            }
+            None => (sum, old_g),
         }
     }
 }
@@ -427,6 +487,17 @@ macro_rules! fractal_points {
 fractal_points!(false, 0);
 fractal_points!(true, N);
 
+impl<const N: usize> GradFill<N> for FractalPoints<'_, true>
+where
+    Dim<N>: GridScratch,
+{
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn run<L: Lane>(&self, grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N]) {
+        fractal_grid_d::<L, N>(self.0, grid, out, grads);
+    }
+}
+
 impl<const N: usize> GridFill<N> for FractalPoints<'_, false>
 where
     Dim<N>: GridScratch,
@@ -447,8 +518,9 @@ where
 {
     let kind = f.kind;
     if kind == FractalKind::DampedFbm {
-        // The damping needs every octave's gradient at the sample: the batch path, row by
-        // row (the grid engine computes values only).
+        // The damping needs the sum of the octave gradients so far at every sample, and a
+        // value grid has no buffer to keep it in: the batch path, row by row (the gradient
+        // grid keeps it in its gradient outputs).
         grid_chunks::<L, N, 0>(grid, out, &mut [], &FractalPoints::<false>(f));
         return;
     }
@@ -464,13 +536,50 @@ where
         // The coordinate of an octave is the sample's coordinate times its frequency,
         // exactly as the per-point paths compute it.
         let coord = |k, t| grid.coord(k, t) * freq;
-        let emit = Accumulate::<N> {
+        let emit = Octave {
             amp,
+            c: amp * freq,
             kind,
             first: o == 0,
             finish: (o + 1 == octaves).then_some((norm, lo)),
         };
         grid_fill::<L, N, 0>(f.hash, grid.size, off, out, coord, &emit, &mut []);
+    }
+}
+
+/// The grid fill of a fractal and its gradient on lanes `L`, octave by octave on the grid
+/// engine. Lengths must have been checked.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn fractal_grid_d<L: Lane, const N: usize>(
+    f: &Fractal,
+    grid: &Grid<N>,
+    out: &mut [f32],
+    grads: &mut [&mut [f32]; N],
+) where
+    Dim<N>: GridScratch,
+{
+    let off = offsets(f.seed);
+    let (norm, lo) = f.scale(N);
+    let octaves = f.octave_params().count();
+    if octaves == 0 {
+        // The finished sum of no octaves, and the gradient `0 * norm`.
+        out.fill(finish(norm, lo, 0.0));
+        for g in grads.iter_mut() {
+            g.fill(0.0 * norm);
+        }
+        return;
+    }
+    for (o, (freq, amp)) in f.octave_params().enumerate() {
+        let coord = |k, t| grid.coord(k, t) * freq;
+        let emit = Octave {
+            amp,
+            c: amp * freq,
+            kind: f.kind,
+            first: o == 0,
+            finish: (o + 1 == octaves).then_some((norm, lo)),
+        };
+        grid_fill::<L, N, N>(f.hash, grid.size, off, out, coord, &emit, grads);
     }
 }
 

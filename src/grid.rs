@@ -8,7 +8,7 @@ use core::fmt;
 use crate::fill::{HashSource, NoisePoints, Points};
 use crate::hash::{PERIOD, perm};
 use crate::kernel::{self, Axis, MAX_CORNERS, axis, fade_slope, per_corner};
-use crate::lane::{Batch, Dim, Isa, Job, Lane, MAX_LANES};
+use crate::lane::{Dim, Isa, Job, Lane, MAX_LANES};
 
 /// A uniform grid of `N`-dimensional sample points.
 ///
@@ -334,18 +334,42 @@ where
 
 /// What a grid fill stores for a vector of samples, given the noise and the old contents
 /// (a trait for the reason [`PointField`](crate::fill::PointField) is one).
-pub(crate) trait Emit<L> {
+pub(crate) trait Emit<L, const N: usize> {
+    /// The value stored, from the noise `n` and the old value `old`.
     fn emit(&self, n: L, old: L) -> L;
+    /// The value and gradient stored, from the noise `n`, its gradient `g` and the old
+    /// contents of the outputs.
+    fn emit_d(&self, n: L, g: [L; N], old: L, old_g: [L; N]) -> (L, [L; N]);
 }
 
-/// Store the noise.
+/// Store the noise (and its gradient).
 pub(crate) struct Store;
 
-impl<L> Emit<L> for Store {
+impl<L, const N: usize> Emit<L, N> for Store {
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn emit(&self, n: L, _old: L) -> L {
         n
+    }
+
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn emit_d(&self, n: L, g: [L; N], _old: L, _old_g: [L; N]) -> (L, [L; N]) {
+        (n, g)
+    }
+}
+
+/// Loads the first `src.len()` lanes of a vector from `src` (all of them if it is that
+/// long; the others are 0).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn get<L: Lane>(src: &[f32]) -> L {
+    if src.len() >= L::LANES {
+        L::load(src)
+    } else {
+        let mut tmp = [0f32; MAX_LANES];
+        tmp[..src.len()].copy_from_slice(src);
+        L::load(&tmp)
     }
 }
 
@@ -462,7 +486,8 @@ fn axis_terms<L: Lane>(
 ///
 /// With `G = N` gradient outputs `grads`, each sample's gradient is computed with its value
 /// (the corners' gradient components carried through the interpolations, as the kernel
-/// does) and both are stored; `emit` is not used then. With `G = 0`, `grads` is empty.
+/// does), and `emit.emit_d` gives what is stored in `out` and `grads`. With `G = 0`,
+/// `grads` is empty.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
@@ -470,7 +495,7 @@ fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
     off: [u32; 4],
     out: &mut [f32],
     coord: impl Fn(usize, usize) -> f32,
-    emit: &impl Emit<L>,
+    emit: &impl Emit<L, N>,
     grads: &mut [&mut [f32]; G],
 ) where
     Dim<N>: GridScratch,
@@ -605,7 +630,7 @@ fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
                         }
                         let base = ((t0 + t) * mid + m) * w + col0;
                         if G > 0 {
-                            // With the gradient: values and gradients stored, no `emit`.
+                            // With the gradient: `emit_d` of the values and gradients.
                             if N >= 2 {
                                 ds[N - 1] = L::splat(zds[t]);
                             }
@@ -616,10 +641,15 @@ fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
                                     break;
                                 }
                                 let (n, g) = grid_value_d::<L, N>(words, sums, x, v, last, (s, ds));
-                                let end = base + cols.min(v + lanes);
-                                put(n, &mut out[base + v..end]);
+                                let (a, b) = (base + v, base + cols.min(v + lanes));
+                                let mut old_g = [zero; N];
+                                for (o, src) in old_g.iter_mut().zip(grads.iter()) {
+                                    *o = get(&src[a..b]);
+                                }
+                                let (n, g) = emit.emit_d(n, g, get(&out[a..b]), old_g);
+                                put(n, &mut out[a..b]);
                                 for (gk, dst) in g.iter().zip(grads.iter_mut()) {
-                                    put(*gk, &mut dst[base + v..end]);
+                                    put(*gk, &mut dst[a..b]);
                                 }
                             }
                             continue;
@@ -660,7 +690,7 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
     off: [u32; 4],
     out: &mut [f32],
     coord: impl Fn(usize, usize) -> f32,
-    emit: &impl Emit<L>,
+    emit: &impl Emit<L, N>,
     grads: &mut [&mut [f32]; G],
 ) where
     Dim<N>: GridScratch,
@@ -762,58 +792,40 @@ impl<I: Isa, S: GridFill<N>, const N: usize> Job<I> for GridJob<'_, S, N> {
     }
 }
 
-/// A grid fill of the noise with its gradient whose lengths were checked, on the grid
-/// lanes of the instruction set it runs on: the grid engine, carrying every corner's
-/// gradient components through the interpolations as the kernel does.
-pub(crate) struct GradJob<'a, const N: usize> {
-    pub(crate) noise: NoisePoints<true>,
-    pub(crate) grid: &'a Grid<N>,
-    pub(crate) out: &'a mut [f32],
-    pub(crate) grads: [&'a mut [f32]; N],
+/// What a grid fill with a gradient evaluates, written once for any lanes: the noise
+/// ([`NoisePoints`]) or a fractal. Lengths must have been checked.
+pub(crate) trait GradFill<const N: usize> {
+    fn run<L: Lane>(&self, grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N]);
 }
 
-impl<I: Isa, const N: usize> Job<I> for GradJob<'_, N>
+impl<const N: usize> GradFill<N> for NoisePoints<true>
 where
     Dim<N>: GridScratch,
 {
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
-    fn run(mut self) {
-        let grid = self.grid;
+    fn run<L: Lane>(&self, grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N]) {
         let coord = |k, t| grid.coord(k, t);
-        let (hash, off) = (self.noise.hash, self.noise.off);
-        grid_fill::<I::Grid, N, N>(
-            hash,
-            grid.size,
-            off,
-            self.out,
-            coord,
-            &Store,
-            &mut self.grads,
-        );
+        grid_fill::<L, N, N>(self.hash, grid.size, self.off, out, coord, &Store, grads);
     }
 }
 
-/// A grid fill with a gradient whose lengths were checked: row by row through the batch
-/// fill of `points` (see [`grid_chunks`]), on the batch lanes of the instruction set it
-/// runs on.
-pub(crate) struct RowsJob<'a, P, const N: usize> {
-    pub(crate) points: P,
+/// A grid fill with a gradient whose lengths were checked, on the grid lanes of the
+/// instruction set it runs on: the grid engine, carrying every corner's gradient
+/// components through the interpolations as the kernel does.
+pub(crate) struct GradJob<'a, S, const N: usize> {
+    pub(crate) source: S,
     pub(crate) grid: &'a Grid<N>,
     pub(crate) out: &'a mut [f32],
     pub(crate) grads: [&'a mut [f32]; N],
 }
 
-impl<I: Batch<N, N>, P: Points<N, N>, const N: usize> Job<I> for RowsJob<'_, P, N> {
+impl<I: Isa, S: GradFill<N>, const N: usize> Job<I> for GradJob<'_, S, N> {
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn run(mut self) {
-        grid_chunks::<<I as Batch<N, N>>::L, N, N>(
-            self.grid,
-            self.out,
-            &mut self.grads,
-            &self.points,
-        );
+        self.source
+            .run::<I::Grid>(self.grid, self.out, &mut self.grads);
     }
 }
 

@@ -95,15 +95,15 @@ fn fractal_fills(rng: &mut Rng, what: Dispatch) {
                 .with_step([0.2, 0.13, 0.5])
                 .with_origin([0.5, -1.0, 7.0]);
             let mut o3 = vec![0.0; 21 * 12];
-            let mut d3 = vec![0.0; 21 * 12];
-            let mut gr = vec![vec![0.0; 21 * 12]; 3];
+            let mut d3 = vec![f32::NAN; 21 * 12];
+            let mut gr = vec![vec![f32::NAN; 21 * 12]; 3];
             let [a, b, c] = &mut gr[..] else {
                 unreachable!()
             };
             f.fill_grid3(&g3, &mut o3).unwrap();
             f.fill_grid3_d(&g3, &mut d3, [a, b, c]).unwrap();
-            let mut d2 = vec![0.0; 37 * 5];
-            let mut gr2 = vec![vec![0.0; 37 * 5]; 2];
+            let mut d2 = vec![f32::NAN; 37 * 5];
+            let mut gr2 = vec![vec![f32::NAN; 37 * 5]; 2];
             let [gx, gy] = &mut gr2[..] else {
                 unreachable!()
             };

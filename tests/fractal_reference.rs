@@ -189,9 +189,10 @@ fn check_paths(f: &Fractal, dim: usize, pts: &[Point]) {
 /// A grid of `f` in `N` dimensions, values and with derivatives, against the reference.
 fn check_grid<const N: usize>(f: &Fractal, g: &Grid<N>) {
     let len = g.len().unwrap();
-    let mut out = vec![0.0; len];
-    let mut outd = vec![0.0; len];
-    let mut grads = vec![vec![0.0; len]; N];
+    // NaN-filled: a fill must not read what was in its outputs.
+    let mut out = vec![f32::NAN; len];
+    let mut outd = vec![f32::NAN; len];
+    let mut grads = vec![vec![f32::NAN; len]; N];
     let mut it = grads.iter_mut();
     let gr: [&mut [f32]; N] = std::array::from_fn(|_| it.next().unwrap().as_mut_slice());
     macro_rules! fill {
