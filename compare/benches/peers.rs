@@ -480,6 +480,26 @@ pub fn main() {
         if oct == 1 {
             // The floor of any grid fill: writing the buffer alone (issue 12's baseline).
             pend.push(bench(&w, "write only", "slice fill", None, |o| o.fill(black_box(0.5))));
+        } else {
+            // What the fBm's octaves cost as plain grids: one-octave grids at its three
+            // frequencies (steps 1/16, 1/8, 1/4), one after the other into the buffer.
+            pend.push(bench(&w, "mnoise (its octaves as grids)", "3 x fill_grid2", None, move |o| {
+                for f in [1.0, 2.0, 4.0] {
+                    let g = mnoise::Grid::new([G2, G2]).with_step([STEP * f; 2]);
+                    mnoise::fill_grid2(&g, o).unwrap();
+                }
+            }));
+        }
+        {
+            // The same grid with its gradient (two more outputs).
+            let (mut gx, mut gy) = (vec![0.0f32; G2 * G2], vec![0.0f32; G2 * G2]);
+            pend.push(bench(&w, "mnoise (with gradient)", "fill_grid2_d", None, move |o| {
+                if oct == 1 {
+                    mnoise::ModifiedNoise::new(0).fill_grid2_d(&g, o, [&mut gx, &mut gy]).unwrap()
+                } else {
+                    fr.fill_grid2_d(&g, o, [&mut gx, &mut gy]).unwrap()
+                }
+            }));
         }
         pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", lat2, move |o| {
             qn_st_grid2(oct as usize, o)
@@ -572,6 +592,26 @@ pub fn main() {
         });
         if oct == 1 {
             pend.push(bench(&w, "write only", "slice fill", None, |o| o.fill(black_box(0.5))));
+        } else {
+            pend.push(bench(&w, "mnoise (its octaves as grids)", "3 x fill_grid3", None, move |o| {
+                for f in [1.0, 2.0, 4.0] {
+                    let g = mnoise::Grid::new([G3; 3]).with_step([STEP * f; 3]);
+                    mnoise::fill_grid3(&g, o).unwrap();
+                }
+            }));
+        }
+        {
+            let n = G3 * G3 * G3;
+            let (mut gx, mut gy, mut gz) = (vec![0.0f32; n], vec![0.0f32; n], vec![0.0f32; n]);
+            pend.push(bench(&w, "mnoise (with gradient)", "fill_grid3_d", None, move |o| {
+                if oct == 1 {
+                    mnoise::ModifiedNoise::new(0)
+                        .fill_grid3_d(&g, o, [&mut gx, &mut gy, &mut gz])
+                        .unwrap()
+                } else {
+                    fr.fill_grid3_d(&g, o, [&mut gx, &mut gy, &mut gz]).unwrap()
+                }
+            }));
         }
         pend.push(bench(&w, "quick-noise (static)", "Grid builder fill", lat3, move |o| {
             qn_st_grid3(oct as usize, o)
