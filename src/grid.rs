@@ -359,31 +359,24 @@ impl<L, const N: usize> Emit<L, N> for Store {
     }
 }
 
-/// Loads the first `src.len()` lanes of a vector from `src` (all of them if it is that
-/// long; the others are 0).
+/// Stores `emit.emit_d` of the noise and gradient `(n, g)` of one vector of samples over
+/// the old contents of `out` and `grads` (each at least a vector long).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn get<L: Lane>(src: &[f32]) -> L {
-    if src.len() >= L::LANES {
-        L::load(src)
-    } else {
-        let mut tmp = [0f32; MAX_LANES];
-        tmp[..src.len()].copy_from_slice(src);
-        L::load(&tmp)
+fn store_d<L: Lane, const N: usize, const G: usize>(
+    emit: &impl Emit<L, N>,
+    (n, g): (L, [L; N]),
+    out: &mut [f32],
+    grads: [&mut [f32]; G],
+) {
+    let mut old_g = [L::splat(0.0); N];
+    for (o, src) in old_g.iter_mut().zip(grads.iter()) {
+        *o = L::load(src);
     }
-}
-
-/// Stores the first `dst.len()` lanes of `x` (all of them if `dst` is that long).
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn put<L: Lane>(x: L, dst: &mut [f32]) {
-    if dst.len() >= L::LANES {
-        x.store(dst);
-    } else {
-        let mut tmp = [0f32; MAX_LANES];
-        x.store(&mut tmp);
-        let len = dst.len();
-        dst.copy_from_slice(&tmp[..len]);
+    let (n, g) = emit.emit_d(n, g, L::load(out), old_g);
+    n.store(out);
+    for (gk, dst) in g.iter().zip(grads) {
+        gk.store(dst);
     }
 }
 
@@ -635,21 +628,30 @@ fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
                                 ds[N - 1] = L::splat(zds[t]);
                             }
                             let x = [&sx[..], &dsx[..], &fx[..], &f1x[..]];
-                            for j in 0..block / lanes {
+                            let full = cols / lanes;
+                            // (`j` bounded by the block, so that no scratch load is checked.)
+                            for j in 0..(block / lanes).min(full) {
                                 let v = j * lanes;
-                                if v >= cols {
-                                    break;
-                                }
                                 let (n, g) = grid_value_d::<L, N>(words, sums, x, v, last, (s, ds));
-                                let (a, b) = (base + v, base + cols.min(v + lanes));
-                                let mut old_g = [zero; N];
-                                for (o, src) in old_g.iter_mut().zip(grads.iter()) {
-                                    *o = get(&src[a..b]);
+                                let a = base + v;
+                                let gs = grads.each_mut().map(|d| &mut d[a..a + lanes]);
+                                store_d(emit, (n, g), &mut out[a..a + lanes], gs);
+                            }
+                            if full * lanes < cols {
+                                // The last, partial vector: through copies of its samples.
+                                let v = full * lanes;
+                                let (n, g) = grid_value_d::<L, N>(words, sums, x, v, last, (s, ds));
+                                let (a, b) = (base + v, base + cols);
+                                let mut o = [0f32; MAX_LANES];
+                                o[..b - a].copy_from_slice(&out[a..b]);
+                                let mut gt = [[0f32; MAX_LANES]; G];
+                                for (t, d) in gt.iter_mut().zip(grads.iter()) {
+                                    t[..b - a].copy_from_slice(&d[a..b]);
                                 }
-                                let (n, g) = emit.emit_d(n, g, get(&out[a..b]), old_g);
-                                put(n, &mut out[a..b]);
-                                for (gk, dst) in g.iter().zip(grads.iter_mut()) {
-                                    put(*gk, &mut dst[a..b]);
+                                store_d(emit, (n, g), &mut o, gt.each_mut().map(|t| &mut t[..]));
+                                out[a..b].copy_from_slice(&o[..b - a]);
+                                for (t, d) in gt.iter().zip(grads.iter_mut()) {
+                                    d[a..b].copy_from_slice(&t[..b - a]);
                                 }
                             }
                             continue;
