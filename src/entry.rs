@@ -311,6 +311,9 @@ macro_rules! fractal_fills {
                 `k` at every sample of `grid`: the bits of [`Fractal::", stringify!($eval_d),
                 "`] at each sample's coordinate; tiles reproduce the whole grid.")]
             ///
+            /// Runs on the grid engine of the value grid fills, one pass over the outputs per
+            /// octave (each adds its value and gradient to the sums of the octaves before it).
+            ///
             /// # Errors
             ///
             /// [`GridMismatch`] unless every output holds one value per sample; nothing is
