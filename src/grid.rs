@@ -200,8 +200,8 @@ impl core::error::Error for GridMismatch {}
 
 /// 2D cells per sample: one per corner combination of the axes 2.. (4 in 4D).
 const SLABS: usize = MAX_CORNERS / 4;
-/// Most columns a block has (the per-column arrays' size; a multiple of every lane width).
-const MAX_COLS: usize = 64;
+/// Columns per chunk of a grid filled row by row through a batch fill ([`grid_chunks`]).
+const ROW_CHUNK: usize = 64;
 
 /// Most samples of the last axis whose terms are computed together (a multiple of every
 /// lane width).
@@ -216,8 +216,12 @@ const MAX_RUN: usize = 32;
 /// lattice cell. So a sample's corner value is loads, one sign flip and the SPEC's
 /// additions, in its order.
 pub(crate) trait GridScratch {
-    /// Columns per block (a multiple of every lane width, at most `MAX_COLS`).
+    /// Columns per block (a multiple of every lane width).
     const COLS: usize;
+    /// `COLS` floats: one of the per-column arrays of a block (its coordinates and axis
+    /// terms: six of them).
+    type Cols: AsMut<[f32]>;
+    fn cols() -> Self::Cols;
     /// `2^N * N * COLS` words.
     type Words: AsMut<[u32]>;
     fn words() -> Self::Words;
@@ -248,10 +252,10 @@ impl<T> core::ops::DerefMut for Aligned<T> {
     }
 }
 
-impl<const K: usize> AsMut<[u32]> for Aligned<[u32; K]> {
+impl<T, const K: usize> AsMut<[T]> for Aligned<[T; K]> {
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
-    fn as_mut(&mut self) -> &mut [u32] {
+    fn as_mut(&mut self) -> &mut [T] {
         &mut self.0
     }
 }
@@ -260,6 +264,12 @@ macro_rules! grid_scratch {
     ($($n:literal: $cols:literal, $sums:literal;)*) => {$(
         impl GridScratch for Dim<$n> {
             const COLS: usize = $cols;
+            type Cols = Aligned<[f32; $cols]>;
+            #[cfg_attr(not(debug_assertions), inline(always))]
+            #[cfg_attr(debug_assertions, inline)]
+            fn cols() -> Self::Cols {
+                Aligned([0.0; $cols])
+            }
             type Words = Aligned<[u32; (1 << $n) * $n * $cols]>;
             #[cfg_attr(not(debug_assertions), inline(always))]
             #[cfg_attr(debug_assertions, inline)]
@@ -276,10 +286,22 @@ macro_rules! grid_scratch {
     )*};
 }
 
-// Stack: 0.5, 2, 6 + 2 and 4 + 1 KiB of words (4D has 16 corners, so narrower blocks).
+// Stack: 0.5, 2 (8 where the target has an OS), 6 + 2 and 4 + 1 KiB of words (4D has 16
+// corners, so narrower blocks), and six per-column arrays of 0.25, 0.25 (1), 0.25 and
+// 0.0625 KiB. Where there is an OS (so a stack of megabytes), 2D blocks are 256 columns:
+// on a 512x512 grid 10% faster than 64 for values and 1.5x for gradients, from the fewer
+// blocks per row of samples (each walks every row of the grid once).
+#[cfg(target_os = "none")]
 grid_scratch! {
     1: 64, 0;
     2: 64, 0;
+    3: 64, 512;
+    4: 16, 256;
+}
+#[cfg(not(target_os = "none"))]
+grid_scratch! {
+    1: 64, 0;
+    2: 256, 0;
     3: 64, 512;
     4: 16, 256;
 }
@@ -516,14 +538,23 @@ fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
         let cols = block.min(w - col0);
         let padded = cols.div_ceil(lanes) * lanes;
         // Per-column terms of this block, on lanes (padding columns compute x = 0).
-        let (mut fx, mut f1x, mut sx, mut dsx, mut ix) = (
-            Aligned([0f32; MAX_COLS]),
-            Aligned([0f32; MAX_COLS]),
-            Aligned([0f32; MAX_COLS]),
-            Aligned([0f32; MAX_COLS]),
-            Aligned([0f32; MAX_COLS]),
+        let cols_array = <Dim<N> as GridScratch>::cols;
+        let (mut a, mut b, mut c, mut d, mut e, mut f) = (
+            cols_array(),
+            cols_array(),
+            cols_array(),
+            cols_array(),
+            cols_array(),
+            cols_array(),
         );
-        let mut xs = Aligned([0f32; MAX_COLS]);
+        let (xs, fx, f1x, sx, dsx, ix) = (
+            a.as_mut(),
+            b.as_mut(),
+            c.as_mut(),
+            d.as_mut(),
+            e.as_mut(),
+            f.as_mut(),
+        );
         for (c, x) in xs.iter_mut().enumerate().take(cols) {
             *x = coord(0, col0 + c);
         }
@@ -831,7 +862,7 @@ impl<I: Isa, S: GradFill<N>, const N: usize> Job<I> for GradJob<'_, S, N> {
     }
 }
 
-/// A grid filled through a batch fill: row by row, in chunks of up to `MAX_COLS` columns,
+/// A grid filled through a batch fill: row by row, in chunks of up to `ROW_CHUNK` columns,
 /// with the sample coordinates of `Grid::coord` (so the bits of the point functions at each
 /// sample). Lengths must have been checked.
 #[cfg_attr(not(debug_assertions), inline(always))]
@@ -847,16 +878,16 @@ pub(crate) fn grid_chunks<L: Lane, const N: usize, const G: usize>(
     if w == 0 || rows == 0 {
         return;
     }
-    let mut coords = [[0f32; MAX_COLS]; N];
+    let mut coords = [[0f32; ROW_CHUNK]; N];
     for row in 0..rows {
         let mut r = row;
         for (k, c) in coords.iter_mut().enumerate().skip(1) {
-            *c = [grid.coord(k, r % grid.size[k]); MAX_COLS];
+            *c = [grid.coord(k, r % grid.size[k]); ROW_CHUNK];
             r /= grid.size[k];
         }
         let mut c0 = 0;
         while c0 < w {
-            let cols = MAX_COLS.min(w - c0);
+            let cols = ROW_CHUNK.min(w - c0);
             for (t, x) in coords[0].iter_mut().enumerate().take(cols) {
                 *x = grid.coord(0, c0 + t);
             }

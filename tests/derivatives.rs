@@ -483,10 +483,10 @@ fn random_grids_with_derivatives() {
         let seed = [0u32, 77, 0xDEAD_BEEF][round % 3];
         for h in [HashSource::Compute, HashSource::Table] {
             let n = ModifiedNoise::new(seed).with_hash(h);
-            // Widths past one column block (64 columns; 16 in 4D) and lengths of the last
-            // axis past one run of its terms (32 samples).
+            // Widths past one column block (64 columns; 256 in 2D where there is an OS,
+            // 16 in 4D) and lengths of the last axis past one run of its terms (32 samples).
             check!(rng, n, seed, 1, [300], fill_grid1_d);
-            check!(rng, n, seed, 2, [150, 80], fill_grid2_d);
+            check!(rng, n, seed, 2, [600, 40], fill_grid2_d);
             check!(rng, n, seed, 3, [150, 6, 40], fill_grid3_d);
             check!(rng, n, seed, 4, [40, 3, 4, 40], fill_grid4_d);
         }
