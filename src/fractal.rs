@@ -311,37 +311,14 @@ impl<L: Lane, const N: usize> Emit<L, N> for Octave {
         };
         if self.kind == FractalKind::DampedFbm {
             // `old_g` holds `D`, the octave gradients so far.
-            let mut dd = zero;
-            for k in 0..N {
-                old_g[k] = old_g[k] + g[k];
-                dd = if k == 0 {
-                    old_g[0] * old_g[0]
-                } else {
-                    dd + old_g[k] * old_g[k]
-                };
-            }
-            let sum = old + L::splat(self.amp) * (n / (L::splat(1.0) + dd));
+            let sum = old + L::splat(self.amp) * damped_term(&mut old_g, &g, n);
             return match self.finish {
                 Some((norm, lo)) => (finish(norm, lo, sum), [L::splat(f32::NAN); N]),
                 None => (sum, old_g),
             };
         }
         let sum = old + L::splat(self.amp) * term::<L, N>(self.kind, n);
-        let sign = L::bit_to_sign(n.to_bits(), 31);
-        let c = if self.kind == FractalKind::Ridged {
-            let r = L::splat(1.0) - n.abs() * L::splat(2.0 / N as f32);
-            L::splat(self.c) * (r * L::splat(-2.0 * (2.0 / N as f32)))
-        } else {
-            L::splat(self.c)
-        };
-        for k in 0..N {
-            let gk = if self.kind == FractalKind::Fbm {
-                g[k]
-            } else {
-                g[k].flip(sign)
-            };
-            old_g[k] = old_g[k] + c * gk;
-        }
+        add_octave_gradient(self.kind, self.c, n, &g, &mut old_g);
         match self.finish {
             Some((norm, lo)) => {
                 for d in &mut old_g {
@@ -351,6 +328,55 @@ impl<L: Lane, const N: usize> Emit<L, N> for Octave {
             }
             None => (sum, old_g),
         }
+    }
+}
+
+/// Quilez's damping of an octave's noise `n` with gradient `g`: the octave gradients
+/// accumulated so far in `acc` (this one added), `n / (1 + |acc|^2)`.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn damped_term<L: Lane, const N: usize>(acc: &mut [L; N], g: &[L; N], n: L) -> L {
+    let mut dd = L::splat(0.0);
+    for k in 0..N {
+        acc[k] = acc[k] + g[k];
+        dd = if k == 0 {
+            acc[0] * acc[0]
+        } else {
+            dd + acc[k] * acc[k]
+        };
+    }
+    n / (L::splat(1.0) + dd)
+}
+
+/// Adds an octave's term's gradient to `grad`: `c * (+-g)` with `c = amp * freq` (the
+/// chain rule through the octave's frequency) times the term's derivative (NaN for
+/// `DampedFbm`), `g` the noise gradient and `+-` the sign of the noise `n`.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn add_octave_gradient<L: Lane, const N: usize>(
+    kind: FractalKind,
+    c: f32,
+    n: L,
+    g: &[L; N],
+    grad: &mut [L; N],
+) {
+    let sign = L::bit_to_sign(n.to_bits(), 31);
+    let c = L::splat(c);
+    let c = match kind {
+        FractalKind::Fbm | FractalKind::Turbulence => c,
+        FractalKind::Ridged => {
+            let r = L::splat(1.0) - n.abs() * L::splat(2.0 / N as f32);
+            c * (r * L::splat(-2.0 * (2.0 / N as f32)))
+        }
+        FractalKind::DampedFbm => L::splat(f32::NAN),
+    };
+    for k in 0..N {
+        let gk = if kind == FractalKind::Fbm {
+            g[k]
+        } else {
+            g[k].flip(sign)
+        };
+        grad[k] = grad[k] + c * gk;
     }
 }
 
@@ -391,42 +417,13 @@ fn eval_carry<L: Lane, S: kernel::Strategy, const N: usize, const D: bool>(
             (kernel::noise::<L, S, N>(q, off), [zero; N])
         };
         let t = if damped {
-            // Quilez's damping: the octave gradients accumulated so far (this one included),
-            // `n / (1 + |acc|^2)`.
-            let mut dd = zero;
-            for k in 0..N {
-                acc[k] = acc[k] + g[k];
-                dd = if k == 0 {
-                    acc[0] * acc[0]
-                } else {
-                    dd + acc[k] * acc[k]
-                };
-            }
-            n / (L::splat(1.0) + dd)
+            damped_term(&mut acc, &g, n)
         } else {
             term::<L, N>(f.kind, n)
         };
         sum = sum + L::splat(amp) * t;
         if D {
-            // d term / d p = c * (+-g): the chain rule through the octave's frequency.
-            let sign = L::bit_to_sign(n.to_bits(), 31);
-            let c = L::splat(amp * freq);
-            let c = match f.kind {
-                FractalKind::Fbm | FractalKind::Turbulence => c,
-                FractalKind::Ridged => {
-                    let r = L::splat(1.0) - n.abs() * L::splat(2.0 / N as f32);
-                    c * (r * L::splat(-2.0 * (2.0 / N as f32)))
-                }
-                FractalKind::DampedFbm => L::splat(f32::NAN),
-            };
-            for k in 0..N {
-                let gk = if f.kind == FractalKind::Fbm {
-                    g[k]
-                } else {
-                    g[k].flip(sign)
-                };
-                grad[k] = grad[k] + c * gk;
-            }
+            add_octave_gradient(f.kind, amp * freq, n, &g, &mut grad);
         }
     }
     if D {
@@ -494,7 +491,7 @@ where
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn run<L: Lane>(&self, grid: &Grid<N>, out: &mut [f32], grads: &mut [&mut [f32]; N]) {
-        fractal_grid_d::<L, N>(self.0, grid, out, grads);
+        octave_grids::<L, N, N>(self.0, grid, out, grads);
     }
 }
 
@@ -524,12 +521,31 @@ where
         grid_chunks::<L, N, 0>(grid, out, &mut [], &FractalPoints::<false>(f));
         return;
     }
+    octave_grids::<L, N, 0>(f, grid, out, &mut []);
+}
+
+/// The grid fill of a fractal on lanes `L` and, with `G = N` gradient outputs, of its
+/// gradient: octave by octave on the grid engine (not for the `DampedFbm` value grid,
+/// `G = 0`). Lengths must have been checked.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn octave_grids<L: Lane, const N: usize, const G: usize>(
+    f: &Fractal,
+    grid: &Grid<N>,
+    out: &mut [f32],
+    grads: &mut [&mut [f32]; G],
+) where
+    Dim<N>: GridScratch,
+{
     let off = offsets(f.seed);
     let (norm, lo) = f.scale(N);
     let octaves = f.octave_params().count();
     if octaves == 0 {
-        // The finished sum of no octaves.
+        // The finished sum of no octaves, and the gradient `0 * norm` (as `eval_carry`).
         out.fill(finish(norm, lo, 0.0));
+        for g in grads.iter_mut() {
+            g.fill(0.0 * norm);
+        }
         return;
     }
     for (o, (freq, amp)) in f.octave_params().enumerate() {
@@ -539,47 +555,11 @@ where
         let emit = Octave {
             amp,
             c: amp * freq,
-            kind,
-            first: o == 0,
-            finish: (o + 1 == octaves).then_some((norm, lo)),
-        };
-        grid_fill::<L, N, 0>(f.hash, grid.size, off, out, coord, &emit, &mut []);
-    }
-}
-
-/// The grid fill of a fractal and its gradient on lanes `L`, octave by octave on the grid
-/// engine. Lengths must have been checked.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn fractal_grid_d<L: Lane, const N: usize>(
-    f: &Fractal,
-    grid: &Grid<N>,
-    out: &mut [f32],
-    grads: &mut [&mut [f32]; N],
-) where
-    Dim<N>: GridScratch,
-{
-    let off = offsets(f.seed);
-    let (norm, lo) = f.scale(N);
-    let octaves = f.octave_params().count();
-    if octaves == 0 {
-        // The finished sum of no octaves, and the gradient `0 * norm`.
-        out.fill(finish(norm, lo, 0.0));
-        for g in grads.iter_mut() {
-            g.fill(0.0 * norm);
-        }
-        return;
-    }
-    for (o, (freq, amp)) in f.octave_params().enumerate() {
-        let coord = |k, t| grid.coord(k, t) * freq;
-        let emit = Octave {
-            amp,
-            c: amp * freq,
             kind: f.kind,
             first: o == 0,
             finish: (o + 1 == octaves).then_some((norm, lo)),
         };
-        grid_fill::<L, N, N>(f.hash, grid.size, off, out, coord, &emit, grads);
+        grid_fill::<L, N, G>(f.hash, grid.size, off, out, coord, &emit, grads);
     }
 }
 
