@@ -17,12 +17,13 @@ use crate::grid::{Grid, GridMismatch};
 use crate::modified::ModifiedNoise;
 
 /// The least work a `par_*` fill hands to one task, in samples of a 2D value grid fill
-/// (the cheapest fill, about 0.5 ns per sample on the machine of the README's tables).
+/// (the cheapest fill, about 0.25 ns per sample on the machine of the README's tables).
 ///
 /// A fill's work is its number of samples times a weight per sample: 1 for value grids in
 /// 1D and 2D, 2 in 3D, 4 in 4D; 1, 2, 4 and 8 for batch fills of values in 1D to 4D; with a
-/// gradient, twice the batch fill's weight (also on grids, whose gradient fills run through
-/// the batch kernel); times the octaves for a [`Fractal`]. A fill with less than twice this
+/// gradient, twice the batch fill's weight (also on grids: a 2D gradient grid takes about
+/// 3.4x, a 3D one about 9x the time of a 2D value grid); times the octaves for a
+/// [`Fractal`]. A fill with less than twice this
 /// work runs on the calling thread, as the serial call. Chosen by measurement (README, "On
 /// every core"): below it, handing part of the fill to another thread of rayon's pool (a
 /// wake-up) cost more than it saved.
