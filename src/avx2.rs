@@ -8,8 +8,13 @@
 //! SSE2 code even inside an AVX2 function. This module has its own 8-lane type, [`F8`],
 //! written with `core::arch` AVX2 intrinsics. It implements [`Lane`] with exactly the
 //! operations `wide`'s AVX2 backend uses (`vroundps` floor, ordered compares with
-//! `vblendvps`, `vcvttps2dq`, plain `+ - *`, integer shifts and bit operations), so its bits
-//! are those of every other path, and the tests check them on every machine that has AVX2.
+//! `vblendvps`, `vcvttps2dq`, plain `+ - *`, integer shifts and bit operations), and two of
+//! its own where they give the default's bits for the kernel's operands: the lattice clamp
+//! by `vminps`/`vmaxps` (a NaN takes the upper bound, as the default's compare; the bounds
+//! are nonzero, so no sign of zero is chosen), and the rounding of a quotient below 2^22 by
+//! `vroundps` to nearest (the same integer as the default's `1.5 * 2^23` addition). So its
+//! bits are those of every other path, and the tests check them on every machine that has
+//! AVX2 (the exhaustive sweep runs its fills on every `f32`).
 //! One vector hashes in `f32` (the chain of every other path); two side by side hash in the
 //! 16 `u16` lanes of one register ([`W16`]), exactly; table reads are `vpgatherdd`.
 //!
@@ -36,10 +41,13 @@ use core::arch::x86_64::{
     _mm256_xor_ps, _mm256_add_epi16, _mm256_mulhi_epu16, _mm256_mullo_epi16, _mm256_packus_epi32,
     _mm256_set1_epi16, _mm256_setzero_si256, _mm256_srli_epi16, _mm256_sub_epi16,
     _mm256_unpackhi_epi16, _mm256_unpacklo_epi16, _mm256_i32gather_epi32, _mm256_max_epi32, _mm256_min_epi32,
+    _mm256_max_ps, _mm256_min_ps, _mm256_round_ps, _MM_FROUND_NO_EXC, _MM_FROUND_TO_NEAREST_INT,
 };
 use core::ops::{Add, Div, Mul, Sub};
 
-use crate::lane::{Dispatched, FloatHash, HashLanes, Isa, Job, Lane, Pair, SIGN};
+use crate::lane::{
+    Dispatched, FloatHash, HashLanes, Isa, Job, Lane, MOD61_MUL, MOD61_SHIFT, Pair, SIGN,
+};
 
 /// 8 `f32` lanes in one AVX register.
 #[derive(Clone, Copy)]
@@ -139,6 +147,20 @@ impl Lane for F8 {
         })
     }
     #[inline(always)]
+    fn clamp_nan_high(self, lo: Self, hi: Self) -> Self {
+        // `vminps(x, hi)` returns its second operand where either is NaN, so a NaN gives
+        // `hi`, as the default's `x <= hi` select; equal operands (the bounds are nonzero)
+        // give the same value either way. `vmaxps` then sees no NaN.
+        F8(unsafe { _mm256_max_ps(_mm256_min_ps(self.0, hi.0), lo.0) })
+    }
+    #[inline(always)]
+    fn round_small(self) -> Self {
+        // `vroundps` to nearest, ties to even: the integer the default's `1.5 * 2^23`
+        // addition gives for `|x| < 2^22` (a zero result may be -0 where the default
+        // gives +0; see the trait).
+        F8(unsafe { _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(self.0) })
+    }
+    #[inline(always)]
     fn field_to_f32(b: B8, shift: u32, mask: u32) -> Self {
         // A value v < 2^23 ORed into the mantissa of 2^23 is the float 2^23 + v.
         const TWO23: f32 = 8_388_608.0;
@@ -217,12 +239,6 @@ impl Lane for F8 {
 #[derive(Clone, Copy)]
 pub(crate) struct W16(__m256i);
 
-/// `floor(x / 61) = (x * M) >> 20` for every `0 <= x <= 14641`: `M = ceil(2^20 / 61)` is
-/// 0.23 above `2^20/61`, which adds at most `14641 * 0.23 / 2^20 < 0.004` to a quotient
-/// whose fraction is at most 60/61 (the unit test checks every `x` as well).
-const MOD61_MUL: u16 = 17_190;
-const MOD61_SHIFT: i32 = 4;
-
 impl HashLanes<Pair<F8>> for W16 {
     #[inline(always)]
     fn index(i: Pair<F8>) -> Self {
@@ -240,7 +256,7 @@ impl HashLanes<Pair<F8>> for W16 {
         unsafe {
             let v = _mm256_add_epi16(_mm256_add_epi16(i.0, _mm256_set1_epi16(o as i16)), h.0);
             let vv = _mm256_mullo_epi16(v, v);
-            let q = _mm256_srli_epi16::<MOD61_SHIFT>(_mm256_mulhi_epu16(
+            let q = _mm256_srli_epi16::<{ MOD61_SHIFT as i32 }>(_mm256_mulhi_epu16(
                 vv,
                 _mm256_set1_epi16(MOD61_MUL as i16),
             ));
@@ -299,7 +315,7 @@ fn entry<J: Job<Avx2>>(job: J) {
 #[cfg(test)]
 mod tests {
     extern crate std;
-    use super::{Avx2, F8, MOD61_MUL, MOD61_SHIFT};
+    use super::{Avx2, F8};
     use crate::lane::{Dispatched, Job, Pair, hash_check};
     use std::vec::Vec;
 
@@ -312,15 +328,6 @@ mod tests {
         fn run(self) {
             hash_check::run::<F8>(&mut self.0[0]);
             hash_check::run::<Pair<F8>>(&mut self.0[1]);
-        }
-    }
-
-    /// The reduction of the 16-bit hash is exact for every `v*v` it can see (every value
-    /// up to 121^2, not only the squares).
-    #[test]
-    fn mod61_by_multiply_high() {
-        for x in 0..=121u32 * 121 {
-            assert_eq!((x * u32::from(MOD61_MUL)) >> (16 + MOD61_SHIFT), x / 61, "{x}");
         }
     }
 

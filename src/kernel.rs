@@ -14,7 +14,7 @@
 //! test thread's 2 MiB stack. The lane types' own methods stay `#[inline(always)]`.
 
 use crate::hash::{CELLS, PERIOD, ROW};
-use crate::lane::{HashLanes, INV61, Lane, ROUND};
+use crate::lane::{HashLanes, INV61, Lane, Pair};
 
 /// The lattice index is taken from the coordinate clamped to +-2^24 (docs/SPEC.md section 1).
 const CLAMP: f32 = 16_777_216.0;
@@ -78,11 +78,10 @@ pub(crate) fn axis<L: Lane>(c: L) -> Axis<L> {
     let s = ((f * f) * f) * ((f * ((f * L::splat(6.0)) - L::splat(15.0))) + L::splat(10.0));
     // Clamping `floor(c)` is the same as flooring the clamped `c` (the bounds are
     // integers). A NaN fails `<=` and becomes the upper bound, so `i` stays in range.
-    let l = L::select_le(fl, L::splat(CLAMP), fl, L::splat(CLAMP));
-    let l = L::select_ge(l, L::splat(-CLAMP), l, L::splat(-CLAMP));
+    let l = fl.clamp_nan_high(L::splat(-CLAMP), L::splat(CLAMP));
     // Euclidean `l mod 61`, exact: `q` is the rounded quotient (off by at most 0.033
     // before rounding, as |l/61| < 2^18.1), so `r = l - 61q` is exact and in -61..=60.
-    let q = ((l * L::splat(INV61)) + L::splat(ROUND)) - L::splat(ROUND);
+    let q = (l * L::splat(INV61)).round_small();
     let r = l - q * L::splat(61.0);
     let i = r + L::select_lt(r, L::splat(0.0), L::splat(61.0), L::splat(0.0));
     Axis { f, f1, s, i }
@@ -96,7 +95,10 @@ fn wrap61<L: Lane>(v: L) -> L {
 }
 
 /// How the corner hashes of a cell are obtained.
-pub(crate) trait Strategy {
+///
+/// (`pub` in this private module, like [`Lane`], so that `Lane::noise_kernel` can name it;
+/// nothing outside the crate can.)
+pub trait Strategy {
     /// Bit of `corners()[c]` that holds the x gradient sign of corner `c`; the y, z and w
     /// signs follow in the next bits.
     const BASE: [u32; MAX_CORNERS];
@@ -263,8 +265,60 @@ fn cell<L: Lane, S: Strategy, const N: usize>(
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 pub(crate) fn noise<L: Lane, S: Strategy, const N: usize>(p: [L; N], off: Option<&[u32; 4]>) -> L {
+    L::noise_kernel::<S, N>(p, off)
+}
+
+/// [`noise`] on one vector of lanes (every lane type but [`Pair`]).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+pub(crate) fn noise_whole<L: Lane, S: Strategy, const N: usize>(
+    p: [L; N],
+    off: Option<&[u32; 4]>,
+) -> L {
     let (ax, h) = cell::<L, S, N>(p, off);
     blend::<L, S, N>(&ax, &h)
+}
+
+/// [`noise`] on two vectors side by side ([`Pair`]): their cells together (so that the
+/// hash runs in `L`'s pair domain, the AVX2 and SSE2 lanes' 16-bit lanes), then each half
+/// blended on its own, so that one half's corner values are live at a time, not both.
+/// The operations are those of [`noise_whole`] on each half, so are the bits. With the
+/// AVX2 lanes, fewer stack spills: `fill3` 37.4 to 36.4 instructions per sample, `fill2`
+/// 17.5 to 16.9 (`cargo bench --bench instructions`).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+pub(crate) fn noise_split<L: Lane, S: Strategy, const N: usize>(
+    p: [Pair<L>; N],
+    off: Option<&[u32; 4]>,
+) -> Pair<L> {
+    let (ax, h) = cell::<Pair<L>, S, N>(p, off);
+    let mut a0 = [Axis::zero(); N];
+    let mut a1 = [Axis::zero(); N];
+    for k in 0..N {
+        let a = ax[k];
+        a0[k] = Axis {
+            f: a.f.0,
+            f1: a.f1.0,
+            s: a.s.0,
+            i: a.i.0,
+        };
+        a1[k] = Axis {
+            f: a.f.1,
+            f1: a.f1.1,
+            s: a.s.1,
+            i: a.i.1,
+        };
+    }
+    let z = L::splat(0.0).to_bits();
+    let mut h0 = [z; MAX_CORNERS];
+    let mut h1 = [z; MAX_CORNERS];
+    for c in 0..MAX_CORNERS {
+        h0[c] = h[c].0;
+        h1[c] = h[c].1;
+    }
+    let v0 = blend::<L, S, N>(&a0, &h0);
+    let v1 = blend::<L, S, N>(&a1, &h1);
+    Pair(v0, v1)
 }
 
 /// Modified noise of dimension `N` at `p` and its analytic gradient (docs/SPEC.md section

@@ -67,6 +67,35 @@ pub trait Lane:
     fn from_bits(b: Self::Bits) -> Self;
     /// `|self|`: the sign bit cleared (exact, also for zeros and NaN).
     fn abs(self) -> Self;
+
+    /// `self` clamped to `[lo, hi]` where `lo <= hi` are finite, with NaN giving `hi`:
+    /// `select_ge(select_le(self, hi, self, hi), lo, .., lo)`, the default. (A lane type
+    /// whose `min(x, hi)` returns `hi` for a NaN `x` and whose `max` returns its first
+    /// operand for equal zeros overrides it with those.)
+    #[inline(always)]
+    fn clamp_nan_high(self, lo: Self, hi: Self) -> Self {
+        let l = Self::select_le(self, hi, self, hi);
+        Self::select_ge(l, lo, l, lo)
+    }
+    /// `x` rounded to the nearest integer, ties to even, for `|x| < 2^22` (the kernel's
+    /// quotients): `(x + 1.5 * 2^23) - 1.5 * 2^23` by default, exact there; a lane type
+    /// with a rounding instruction may use it (the same integer; a zero result may be -0,
+    /// which every caller only multiplies and subtracts from a nonzero or equal operand).
+    #[inline(always)]
+    fn round_small(self) -> Self {
+        (self + Self::splat(ROUND)) - Self::splat(ROUND)
+    }
+
+    /// The kernel's value on these lanes ([`kernel::noise`](crate::kernel::noise)): one
+    /// vector's kernel, and for a [`Pair`] both halves' cells at once, then each half's
+    /// blend on its own ([`kernel::noise_split`](crate::kernel::noise_split)).
+    #[inline(always)]
+    fn noise_kernel<S: crate::kernel::Strategy, const N: usize>(
+        p: [Self; N],
+        off: Option<&[u32; 4]>,
+    ) -> Self {
+        crate::kernel::noise_whole::<Self, S, N>(p, off)
+    }
 }
 
 /// The lattice hash `P(v) = v*v mod 61` (docs/SPEC.md section 1) on the lanes `L`, in
@@ -108,7 +137,7 @@ pub struct FloatHash<L>(L);
 fn perm<L: Lane>(v: L) -> L {
     const BIAS: f32 = 0.5 / 61.0 - 0.5;
     let vv = v * v;
-    let q = (((vv * L::splat(INV61)) + L::splat(BIAS)) + L::splat(ROUND)) - L::splat(ROUND);
+    let q = ((vv * L::splat(INV61)) + L::splat(BIAS)).round_small();
     vv - q * L::splat(61.0)
 }
 
@@ -280,12 +309,135 @@ impl Lane for f32 {
     }
 }
 
+/// `floor(x / 61) = (x * MOD61_MUL) >> (16 + MOD61_SHIFT)` for every `0 <= x <= 14641`:
+/// `MOD61_MUL = ceil(2^20 / 61)` is 0.23 above `2^20/61`, which adds at most
+/// `14641 * 0.23 / 2^20 < 0.004` to a quotient whose fraction is at most 60/61 (the unit
+/// test `mod61_by_multiply_high` checks every `x` as well). The 16-bit hashes (`U16Hash`
+/// here, the AVX2 lanes' `W16`) take `v*v mod 61` as a multiply-high by it, a shift, a
+/// multiply and a subtraction.
+// (Unused on targets with neither: the scalar lanes of thumbv7em and wasm without simd128.)
+#[allow(dead_code)]
+pub(crate) const MOD61_MUL: u16 = 17_190;
+/// See [`MOD61_MUL`].
+#[allow(dead_code)]
+pub(crate) const MOD61_SHIFT: u32 = 4;
+
+/// The items of the first block where `wide`'s conditions hold, those of the second
+/// elsewhere: the one place they are written. `u16_lanes`: `wide`'s 128-bit integer lanes
+/// are SIMD registers (SSE2, NEON on aarch64, simd128), so two `f32x4` vectors hash side
+/// by side in the eight `u16` lanes of one ([`U16Hash`]). `split_f32x8`: moreover its
+/// `f32x8` is two 128-bit registers (not with AVX, whose `f32x8` is one 256-bit register
+/// and hashes as fast in `f32`), so one `f32x8` hashes there too.
+macro_rules! wide_cfg {
+    (u16_lanes: $($blocks:tt)*) => {
+        wide_cfg!(@when [any(target_feature = "sse2",
+            all(target_arch = "aarch64", target_feature = "neon"),
+            target_feature = "simd128")] $($blocks)*);
+    };
+    (split_f32x8: $($blocks:tt)*) => {
+        wide_cfg!(@when [any(all(target_feature = "sse2", not(target_feature = "avx")),
+            all(target_arch = "aarch64", target_feature = "neon"),
+            target_feature = "simd128")] $($blocks)*);
+    };
+    (@when [$c:meta] { $($yes:item)* } else { $($no:item)* }) => {
+        $(#[cfg($c)] $yes)*
+        $(#[cfg(not($c))] $no)*
+    };
+}
+
+wide_cfg! {
+    u16_lanes: {
+        /// The hash of eight lanes, two `u32x4` halves side by side in the eight `u16` lanes of
+        /// one `u16x8`: lane `j` of the first half in the low 16 bits of 32-bit lane `j`, lane `j`
+        /// of the second in the high 16 bits (so packing and unpacking are two bit operations
+        /// each, on every `wide` backend, and no 16-bit lane ever mixes the halves). Each step is
+        /// one pass of 16-bit integer operations for all eight lanes, exact: `v <= 121`, so
+        /// `v*v <= 14641` fits, and `mod 61` is by [`MOD61_MUL`]. With `f32` lanes of 128 bits, the
+        /// float hash of the same eight lanes takes two passes of seven operations.
+        #[derive(Clone, Copy)]
+        pub struct U16Hash(wide::u16x8);
+
+        impl U16Hash {
+            /// The hash lanes of two halves of integer-valued lanes `0..=60`.
+            #[inline(always)]
+            fn pack(a: f32x4, b: f32x4) -> Self {
+                // `trunc_int` of small non-negative integers is exact on every backend.
+                let (a, b): (u32x4, u32x4) = (cast(a.trunc_int()), cast(b.trunc_int()));
+                U16Hash(cast(a | (b << 16)))
+            }
+            #[inline(always)]
+            fn step(self, o: u32, h: Self) -> Self {
+                let v = (self.0 + wide::u16x8::splat(o as u16)) + h.0;
+                let vv = v * v;
+                let q = vv.mul_keep_high(wide::u16x8::splat(MOD61_MUL)) >> MOD61_SHIFT;
+                U16Hash(vv - q * wide::u16x8::splat(61))
+            }
+            /// The two halves' hashes, each in the low bits of its `u32` lanes.
+            #[inline(always)]
+            fn unpack(self) -> (u32x4, u32x4) {
+                let c: u32x4 = cast(self.0);
+                (c & u32x4::splat(0xFFFF), c >> 16)
+            }
+        }
+    } else {}
+}
+
+wide_cfg! {
+    u16_lanes: {
+    /// Two `f32x4` vectors side by side (the x86 build lanes' [`Pair`]s).
+    impl HashLanes<Pair<f32x4>> for U16Hash {
+        #[inline(always)]
+        fn index(i: Pair<f32x4>) -> Self {
+            U16Hash::pack(i.0, i.1)
+        }
+        #[inline(always)]
+        fn zero() -> Self {
+            U16Hash(wide::u16x8::splat(0))
+        }
+        #[inline(always)]
+        fn step(i: Self, o: u32, h: Self) -> Self {
+            i.step(o, h)
+        }
+        #[inline(always)]
+        fn bits(self) -> (u32x4, u32x4) {
+            self.unpack()
+        }
+    }
+    } else {}
+}
+
+wide_cfg! {
+    split_f32x8: {
+    /// One `f32x8`, its two 128-bit halves side by side.
+    impl HashLanes<f32x8> for U16Hash {
+        #[inline(always)]
+        fn index(i: f32x8) -> Self {
+            let [a, b]: [f32x4; 2] = cast(i);
+            U16Hash::pack(a, b)
+        }
+        #[inline(always)]
+        fn zero() -> Self {
+            U16Hash(wide::u16x8::splat(0))
+        }
+        #[inline(always)]
+        fn step(i: Self, o: u32, h: Self) -> Self {
+            i.step(o, h)
+        }
+        #[inline(always)]
+        fn bits(self) -> u32x8 {
+            let (a, b) = self.unpack();
+            cast([a, b])
+        }
+    }
+    } else {}
+}
+
 macro_rules! impl_lane {
-    ($f:ident, $u:ident, $n:literal) => {
+    ($f:ident, $u:ident, $n:literal, $hash:ty, $pair:ty) => {
         impl Lane for $f {
             type Bits = $u;
-            type Hash = FloatHash<$f>;
-            type PairHash = Pair<Self::Hash>;
+            type Hash = $hash;
+            type PairHash = $pair;
 
             #[inline(always)]
             fn splat(v: f32) -> Self {
@@ -521,6 +673,17 @@ impl<L: Lane> Lane for Pair<L> {
         (L::bit_to_sign(b.0, bit), L::bit_to_sign(b.1, bit))
     }
     #[inline(always)]
+    fn clamp_nan_high(self, lo: Self, hi: Self) -> Self {
+        Pair(
+            self.0.clamp_nan_high(lo.0, hi.0),
+            self.1.clamp_nan_high(lo.1, hi.1),
+        )
+    }
+    #[inline(always)]
+    fn round_small(self) -> Self {
+        Pair(self.0.round_small(), self.1.round_small())
+    }
+    #[inline(always)]
     fn field_to_f32(b: Self::Bits, shift: u32, mask: u32) -> Self {
         Pair(
             L::field_to_f32(b.0, shift, mask),
@@ -532,6 +695,13 @@ impl<L: Lane> Lane for Pair<L> {
         (self.0.gather(table), self.1.gather(table))
     }
     const LANES: usize = 2 * L::LANES;
+    #[inline(always)]
+    fn noise_kernel<S: crate::kernel::Strategy, const N: usize>(
+        p: [Self; N],
+        off: Option<&[u32; 4]>,
+    ) -> Self {
+        crate::kernel::noise_split::<L, S, N>(p, off)
+    }
     #[inline(always)]
     fn load(s: &[f32]) -> Self {
         match s.get(L::LANES..Self::LANES) {
@@ -572,9 +742,27 @@ impl<L: Lane> Lane for Pair<L> {
     }
 }
 
-impl_lane!(f32x4, u32x4, 4);
-impl_lane!(f32x8, u32x8, 8);
-impl_lane!(f32x16, u32x16, 16);
+wide_cfg! {
+    u16_lanes: {
+        impl_lane!(f32x4, u32x4, 4, FloatHash<f32x4>, U16Hash);
+    } else {
+        impl_lane!(f32x4, u32x4, 4, FloatHash<f32x4>, Pair<FloatHash<f32x4>>);
+    }
+}
+wide_cfg! {
+    split_f32x8: {
+        impl_lane!(f32x8, u32x8, 8, U16Hash, Pair<U16Hash>);
+    } else {
+        impl_lane!(f32x8, u32x8, 8, FloatHash<f32x8>, Pair<FloatHash<f32x8>>);
+    }
+}
+impl_lane!(
+    f32x16,
+    u32x16,
+    16,
+    FloatHash<f32x16>,
+    Pair<FloatHash<f32x16>>
+);
 
 /// The test of a [`HashLanes`] implementation: every chain step the kernel can ask for,
 /// `P(i + o + h)` for `i, h` in `0..=60` and `o` in `{0, 1}` (so every argument in
@@ -664,10 +852,34 @@ mod tests {
             ("f32x8", hash_check::run::<f32x8>),
             ("f32x16", hash_check::run::<f32x16>),
             ("Pair<f32x4>", hash_check::run::<Pair<f32x4>>),
+            ("Pair<f32x8>", hash_check::run::<Pair<f32x8>>),
+            ("Pair<Pair<f32x4>>", hash_check::run::<Pair<Pair<f32x4>>>),
+            // The float hash of every width also where a width hashes in `u16` lanes.
+            (
+                "FloatHash<f32x4>",
+                hash_check::run_hash::<f32x4, FloatHash<f32x4>>,
+            ),
+            (
+                "FloatHash<f32x8>",
+                hash_check::run_hash::<f32x8, FloatHash<f32x8>>,
+            ),
         ] {
             let mut got = std::vec::Vec::new();
             let lanes = run(&mut got);
             hash_check::check(name, lanes, &got);
+        }
+    }
+
+    /// The reduction of the 16-bit hashes is exact for every `v*v` they can see (every
+    /// value up to 121^2, not only the squares).
+    #[test]
+    fn mod61_by_multiply_high() {
+        for x in 0..=121u32 * 121 {
+            assert_eq!(
+                (x * u32::from(MOD61_MUL)) >> (16 + MOD61_SHIFT),
+                x / 61,
+                "{x}"
+            );
         }
     }
 

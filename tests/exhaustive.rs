@@ -4,9 +4,11 @@
 //! of every lane width is a unit test in `src/lane.rs`).
 //!
 //! - `noise1` on all 2^32 f32 bit patterns: the scalar reference against the table scalar
-//!   path and the 4- and 8-lane kernels of both strategies, bit for bit (NaN == NaN); and
+//!   path and the 4- and 8-lane kernels of both strategies, bit for bit (NaN == NaN);
 //!   `noise1_d` (value and derivative) against the 8-lane table kernel, its value against
-//!   `noise1`.
+//!   `noise1`; and `fill1` (the default source and each `HashSource`) on the best
+//!   run-time dispatch path of the CPU, so the lane types of `src/avx2.rs` and
+//!   `src/avx512.rs` see every coordinate too.
 //! - 2D, 3D and 4D: every lattice cell of one period (and a shifted copy) at a fixed
 //!   sub-cell point, all paths against the scalar reference, and 2D/3D against the
 //!   independent reference of `tests/common`.
@@ -16,7 +18,8 @@ use common::{reference, same_bits};
 use mnoise::wide::{f32x4, f32x8};
 use mnoise::{HashSource, ModifiedNoise, compute, table};
 
-fn check8(bits: [u32; 8]) {
+/// Checks the kernels on the 8 inputs with bit patterns `bits` and returns the reference.
+fn check8(bits: [u32; 8]) -> [f32; 8] {
     let x: [f32; 8] = bits.map(f32::from_bits);
     let r = x.map(mnoise::noise1);
     let t = x.map(table::noise1);
@@ -70,7 +73,11 @@ fn check8(bits: [u32; 8]) {
             );
         }
     }
+    r
 }
+
+/// Inputs per block of the sweep: the fills run on whole blocks.
+const BLOCK: usize = 4096;
 
 #[test]
 #[ignore = "exhaustive: 2^32 inputs; run with --release --ignored"]
@@ -82,19 +89,48 @@ fn noise1_all_bit_patterns() {
     std::thread::scope(|s| {
         for t in 0..threads {
             s.spawn(move || {
+                let block = BLOCK as u64;
                 let (a, b) = (
-                    total * t / threads / 8 * 8,
-                    total * (t + 1) / threads / 8 * 8,
+                    total * t / threads / block * block,
+                    total * (t + 1) / threads / block * block,
                 );
+                let (mut x, mut r, mut out) = (vec![0f32; BLOCK], [0f32; BLOCK], [0f32; BLOCK]);
                 let mut v = a;
                 while v < b {
-                    let base = v as u32;
-                    check8(std::array::from_fn(|i| base + i as u32));
-                    v += 8;
+                    for j in (0..BLOCK).step_by(8) {
+                        let base = (v + j as u64) as u32;
+                        let bits = std::array::from_fn(|i| base + i as u32);
+                        r[j..j + 8].copy_from_slice(&check8(bits));
+                        for i in 0..8 {
+                            x[j + i] = f32::from_bits(bits[i]);
+                        }
+                    }
+                    // The fills on the best dispatch path this CPU has (AVX-512 or AVX2
+                    // lanes where present), with the default source and with each one.
+                    for hash in [None, Some(HashSource::Compute), Some(HashSource::Table)] {
+                        match hash {
+                            None => mnoise::fill1(&x, &mut out),
+                            Some(h) => mnoise::fill1_with(h, &x, &mut out),
+                        }
+                        .unwrap();
+                        for i in 0..BLOCK {
+                            assert!(
+                                same_bits(out[i], r[i]),
+                                "fill1 ({hash:?}, {:?}) at {:e} = {:08x}: {:e}, reference {:e}",
+                                mnoise::dispatch(),
+                                x[i],
+                                x[i].to_bits(),
+                                out[i],
+                                r[i]
+                            );
+                        }
+                    }
+                    v += block;
                 }
             });
         }
     });
+    eprintln!("fills swept on {:?}", mnoise::dispatch());
 }
 
 fn cells<const N: usize>(shift: f32, sub: [f32; 4], f: impl Fn([f32; 4]) + Sync) {
