@@ -11,11 +11,12 @@
 use core::sync::atomic::{AtomicU8, Ordering};
 
 /// Bits of [`STATE`]: detection ran; AVX2 usable; AVX-512F usable; AVX-512F, BW and VBMI
-/// usable.
+/// usable; the vendor is AMD.
 const CHECKED: u8 = 1;
 const AVX2: u8 = 2;
 const AVX512F: u8 = 4;
 const AVX512VBMI: u8 = 8;
+const AMD: u8 = 16;
 
 /// 0: not checked yet; else `CHECKED` and the usable features.
 static STATE: AtomicU8 = AtomicU8::new(0);
@@ -52,6 +53,13 @@ pub(crate) fn avx512vbmi() -> bool {
     features() & AVX512VBMI != 0
 }
 
+/// Whether the CPU is AMD's (CPUID vendor `AuthenticAMD`): its AVX2 gathers are slower
+/// than Intel's relative to the 16-bit compute (the dispatch's choice of hash source).
+#[inline]
+pub(crate) fn amd() -> bool {
+    features() & AMD != 0
+}
+
 /// CPUID and XGETBV: the CPU has the instructions, and the operating system saves their
 /// registers (OSXSAVE, and XCR0 with the SSE and AVX state bits; for AVX-512 also the
 /// opmask, ZMM_Hi256 and Hi16_ZMM bits).
@@ -59,22 +67,28 @@ pub(crate) fn avx512vbmi() -> bool {
 fn detect() -> u8 {
     use core::arch::x86_64::{__cpuid, __cpuid_count};
     // SAFETY: CPUID exists on every x86-64 CPU.
-    let max = unsafe { __cpuid(0) }.eax;
-    if max < 7 {
-        return 0;
+    let l0 = unsafe { __cpuid(0) };
+    // "AuthenticAMD" in EBX, EDX, ECX.
+    let vendor = if (l0.ebx, l0.edx, l0.ecx) == (0x6874_7541, 0x6974_6E65, 0x444D_4163) {
+        AMD
+    } else {
+        0
+    };
+    if l0.eax < 7 {
+        return vendor;
     }
     let l1 = unsafe { __cpuid(1) };
     let (osxsave, avx) = (l1.ecx & (1 << 27) != 0, l1.ecx & (1 << 28) != 0);
     if !(osxsave && avx) {
-        return 0;
+        return vendor;
     }
     // SAFETY: OSXSAVE is set, so XGETBV is enabled.
     let xcr0 = unsafe { xcr0() };
     if xcr0 & 0b110 != 0b110 {
-        return 0;
+        return vendor;
     }
     let l7 = unsafe { __cpuid_count(7, 0) };
-    let mut s = 0;
+    let mut s = vendor;
     if l7.ebx & (1 << 5) != 0 {
         s |= AVX2;
     }
@@ -111,5 +125,13 @@ mod tests {
                 && std::is_x86_feature_detected!("avx512bw")
                 && std::is_x86_feature_detected!("avx512vbmi")
         );
+        // The vendor, against Linux's account of it (where there is one).
+        if let Ok(info) = std::fs::read_to_string("/proc/cpuinfo") {
+            let amd = info
+                .lines()
+                .find(|l| l.starts_with("vendor_id"))
+                .is_some_and(|l| l.ends_with("AuthenticAMD"));
+            assert_eq!(super::amd(), amd, "vendor from CPUID and /proc/cpuinfo differ");
+        }
     }
 }

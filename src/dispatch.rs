@@ -222,7 +222,9 @@ pub(crate) fn auto_source(dim: usize) -> HashSource {
     use HashSource::{Compute as C, Table as T};
     let by_dim = match dispatch() {
         Dispatch::Build => return HashSource::DEFAULT,
-        // i16 compute or gathers of the packed tables.
+        // i16 compute or gathers of the packed tables: on AMD's CPUs the compute in every
+        // dimension (the gathers are slower there), elsewhere gathers in 2D and 3D.
+        Dispatch::Avx2 if gathers_slow() => [C, C, C, C],
         Dispatch::Avx2 => [C, T, T, C],
         // f32 compute or gathers.
         Dispatch::Avx512 => [T, T, T, T],
@@ -230,6 +232,23 @@ pub(crate) fn auto_source(dim: usize) -> HashSource {
         Dispatch::Avx512Vbmi => [C, T, C, C],
     };
     by_dim[dim.clamp(1, 4) - 1]
+}
+
+dispatch_cfg! {
+    avx2: {
+        /// Whether the CPU's AVX2 gathers lose to the 16-bit compute in every dimension
+        /// (measured on AMD Zen 2; README, "Lookup vs compute").
+        #[inline]
+        fn gathers_slow() -> bool {
+            crate::cpu::amd()
+        }
+    } else {
+        /// (No AVX2 dispatch in this build.)
+        #[inline]
+        fn gathers_slow() -> bool {
+            false
+        }
+    }
 }
 
 impl Default for HashSource {

@@ -14,18 +14,21 @@ use crate::lane::{Batch, Job, Lane, MAX_LANES};
 ///
 /// | lanes | `Compute` | `Table` |
 /// |---|---|---|
-/// | `wide` (the build's own lanes, also scalar) | `v*v mod 61` in exact `f32` arithmetic | one scalar load per lane and table entry |
+/// | `wide` (the build's own lanes, also scalar) | `v*v mod 61` in exact `f32` arithmetic; in 16-bit integer lanes, eight per 128-bit register, for two `f32x4` side by side (the x86 build lanes) and for `f32x8` made of two 128-bit halves (SSE2, NEON, simd128) | one scalar load per lane and table entry |
 /// | AVX2 (run-time dispatch) | in 16-bit integer lanes, two vectors per register | `vpgatherdd` |
 /// | AVX-512F (run-time dispatch) | in exact `f32` arithmetic, 16 lanes | `vpgatherdd` |
 /// | AVX-512 VBMI (run-time dispatch) | `P` from a 128-byte table held in two registers (`vpermi2b`) | `vpgatherdd` |
 ///
 /// The batch fills of values that take no source (`fill1..4`, and `ModifiedNoise`'s fills
 /// without [`with_hash`](crate::ModifiedNoise::with_hash)) pick the faster one per path and
-/// dimension. [`HashSource::default()`] (the fills with a gradient, the grid fills, and
+/// dimension (on AVX2, per CPU vendor too: AMD's gathers lose in every dimension).
+/// [`HashSource::default()`] (the fills with a gradient, the grid fills, and
 /// [`Fractal`](crate::Fractal)'s default) is `Compute` on the dispatched paths and
-/// [`HashSource::DEFAULT`] on the build's lanes: `Table` on 4-lane builds (SSE2), `Compute`
-/// with AVX and AVX-512. Grid fills hash once per cell, so there the choice does not
-/// matter (equal instruction counts, `cargo bench --bench instructions`).
+/// [`HashSource::DEFAULT`] on the build's lanes: `Compute` on x86 (since the 16-bit hash
+/// of the SSE2 lanes, it is ahead of the table in 2D to 4D), `Table` on the other 4-lane
+/// builds (NEON, simd128: unmeasured since, their fills hash in `f32`). Grid fills hash
+/// once per cell, so there the choice does not matter (equal instruction counts, `cargo
+/// bench --bench instructions`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum HashSource {
@@ -61,7 +64,10 @@ pub struct LengthMismatch {
 impl HashSource {
     /// The default of the build's own lanes, as a constant (see the type's docs; with
     /// run-time dispatch, [`HashSource::default()`] may differ).
-    pub const DEFAULT: HashSource = if cfg!(target_feature = "avx") {
+    pub const DEFAULT: HashSource = if cfg!(any(
+        target_arch = "x86_64",
+        all(target_arch = "x86", target_feature = "sse2")
+    )) {
         HashSource::Compute
     } else {
         HashSource::Table

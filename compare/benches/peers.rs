@@ -882,8 +882,11 @@ pub fn main() {
                     "SSE2"
                 };
                 let named = |what: &str| -> &'static str { Box::leak(format!("{lanes} {what}").into_boxed_str()) };
+                // (The SSE2 lanes hash two vectors side by side in 16-bit lanes; AVX builds'
+                // own lanes in `f32`.)
+                let compute = if cfg!(target_feature = "avx") { "f32 compute" } else { "i16 compute" };
                 let sources: [(&str, D, H); 7] = [
-                    (named("f32 compute"), D::Build, H::Compute),
+                    (named(compute), D::Build, H::Compute),
                     (named("memory table, scalar loads"), D::Build, H::Table),
                     ("AVX2 i16 compute", D::Avx2, H::Compute),
                     ("AVX2 memory table, gathers", D::Avx2, H::Table),
