@@ -1,7 +1,11 @@
 //! The `par_*` fills against the serial fills, side by side in one run (feature `rayon`):
 //! `cargo bench --features rayon --bench par`. Prints a table: ns per sample of the serial
 //! fill, of the parallel fill, the speed-up, and writing the buffer alone with one thread
-//! and with every thread (the memory bound).
+//! and with every thread (the memory bound). The last two columns are the machine's
+//! ceiling for the speed-up: as many copies of the serial fill as rayon has threads, each
+//! into a buffer of its own, run at once (ns per sample over all of them), and the serial
+//! time over that. No split of one fill can beat independent copies of it, so where the
+//! ceiling is below the thread count, the cores (or the memory they share) are what stop it.
 //!
 //! Each row runs its variants alternately, 9 rounds; each round times as many calls as fit
 //! in 40 ms; the table gives the median round. Before timing, the parallel fill must equal
@@ -14,21 +18,21 @@ use rayon::prelude::*;
 use std::hint::black_box;
 use std::time::Instant;
 
-type Fill<'a> = Box<dyn Fn(&mut [f32]) + 'a>;
+type Fill<'a> = Box<dyn Fn(&mut [f32]) + Sync + 'a>;
 
-/// The median over 9 rounds of the ns per sample of `f` on `out`.
-fn time(out: &mut [f32], fs: &[&Fill]) -> Vec<f64> {
+/// The median over 9 rounds of the ns per sample of each `f` on the first `len` samples of
+/// `out`.
+fn time(out: &mut [f32], fs: &[(&Fill, usize)]) -> Vec<f64> {
     let mut rounds: Vec<Vec<f64>> = vec![Vec::new(); fs.len()];
     for _ in 0..9 {
-        for (k, f) in fs.iter().enumerate() {
+        for (k, &(f, len)) in fs.iter().enumerate() {
             let t0 = Instant::now();
             let mut calls = 0u32;
             while t0.elapsed().as_secs_f64() < 0.04 {
-                f(black_box(&mut *out));
+                f(black_box(&mut out[..len]));
                 calls += 1;
             }
-            rounds[k]
-                .push(t0.elapsed().as_secs_f64() * 1e9 / (f64::from(calls) * out.len() as f64));
+            rounds[k].push(t0.elapsed().as_secs_f64() * 1e9 / (f64::from(calls) * len as f64));
         }
     }
     rounds
@@ -44,23 +48,37 @@ fn row(name: &str, n: usize, serial: Fill, par: Fill) {
     if std::env::var("PAR_FILTER").is_ok_and(|f| !name.contains(&f)) {
         return;
     }
-    let (mut want, mut out) = (vec![0.0f32; n], vec![0.0f32; n]);
+    let threads = rayon::current_num_threads();
+    let (mut want, mut out) = (vec![0.0f32; n], vec![0.0f32; n * threads]);
     serial(&mut want);
-    par(&mut out);
-    assert_bits(name, &out, &want);
+    par(&mut out[..n]);
+    assert_bits(name, &out[..n], &want);
     let write: Fill = Box::new(|o| o.fill(black_box(0.5)));
     let par_write: Fill = Box::new(|o| {
         o.par_chunks_mut(1 << 16)
             .for_each(|c| c.fill(black_box(0.5)))
     });
-    let t = time(&mut out, &[&serial, &par, &write, &par_write]);
+    // One copy of the serial fill per thread, each on its own `n` samples.
+    let copies: Fill = Box::new(|o| o.par_chunks_mut(n).for_each(&*serial));
+    let t = time(
+        &mut out,
+        &[
+            (&serial, n),
+            (&par, n),
+            (&write, n),
+            (&par_write, n),
+            (&copies, n * threads),
+        ],
+    );
     println!(
-        "| {name} | {:.3} | {:.3} | {:.2}x | {:.3} | {:.3} |",
+        "| {name} | {:.3} | {:.3} | {:.2}x | {:.3} | {:.3} | {:.3} | {:.2}x |",
         t[0],
         t[1],
         t[0] / t[1],
         t[2],
-        t[3]
+        t[3],
+        t[4],
+        t[0] / t[4]
     );
 }
 
@@ -72,9 +90,10 @@ fn main() {
     println!("rayon threads: {}", rayon::current_num_threads());
     println!();
     println!(
-        "| workload | serial ns/sample | par ns/sample | speed-up | write only | write only, par |"
+        "| workload | serial ns/sample | par ns/sample | speed-up | write only | write only, par \
+         | serial copies at once | ceiling |"
     );
-    println!("|---|---:|---:|---:|---:|---:|");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|");
     let fbm = Fractal::new(FractalKind::Fbm, 3);
 
     // The issue's three workloads.
