@@ -488,7 +488,7 @@ fn axis_terms<L: Lane>(
     }
 }
 
-/// The grid engine. For every sample, `emit.emit(noise, old)` gives the value stored over
+/// The grid engine, on which every grid fill runs. For every sample, `emit.emit(noise, old)` gives the value stored over
 /// the `old` value of `out` (the noise at coordinate `coord(k, t)` on each axis `k`, with
 /// the lattice offsets `off` of a seed).
 ///
@@ -503,9 +503,15 @@ fn axis_terms<L: Lane>(
 /// (the corners' gradient components carried through the interpolations, as the kernel
 /// does), and `emit.emit_d` gives what is stored in `out` and `grads`. With `G = 0`,
 /// `grads` is empty.
+///
+/// The hash is that of `hash`, a run-time choice inside the slab refresh (once per slab and
+/// cell), not a type parameter of the engine: a grid hashes once per cell, so one engine
+/// serves both sources, and the library holds one copy of it per lanes, dimension and
+/// output, not two (the grids' counts of `cargo bench --bench instructions` unchanged).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
+pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
+    hash: HashSource,
     size: [usize; N],
     off: [u32; 4],
     out: &mut [f32],
@@ -623,7 +629,14 @@ fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
                     if N >= 2 {
                         idx[N - 1] = zi[r0] as u32;
                     }
-                    refresh::<L, S, N>(&idx, &mut ent_y, cols, [&ix[..], &fx[..], &f1x[..]], words);
+                    refresh::<L, N>(
+                        hash,
+                        &idx,
+                        &mut ent_y,
+                        cols,
+                        [&ix[..], &fx[..], &f1x[..]],
+                        words,
+                    );
                     if N >= 3 {
                         // Every corner's sum over the axes before the last, left to right.
                         for j in 0..block / lanes {
@@ -713,49 +726,44 @@ fn grid_engine<L: Lane, S: kernel::Strategy, const N: usize, const G: usize>(
     }
 }
 
-/// [`grid_engine`] with the hash of `hash` (the one place a grid fill picks its
-/// [`kernel::Strategy`]).
+/// Refreshes the corner words of every slab (2D cell per corner combination of the axes
+/// 2..) whose cell moved, with the hash of `hash` ([`refresh_with`]).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
+fn refresh<L: Lane, const N: usize>(
     hash: HashSource,
-    size: [usize; N],
-    off: [u32; 4],
-    out: &mut [f32],
-    coord: impl Fn(usize, usize) -> f32,
-    emit: &impl Emit<L, N>,
-    grads: &mut [&mut [f32]; G],
+    idx: &[u32; 4],
+    ent_y: &mut [u32; SLABS],
+    cols: usize,
+    terms: [&[f32]; 3],
+    words: &mut [u32],
 ) where
     Dim<N>: GridScratch,
 {
     match hash {
         HashSource::Compute => {
-            grid_engine::<L, kernel::Compute, N, G>(size, off, out, coord, emit, grads)
+            refresh_with::<L, kernel::Compute, N>(idx, ent_y, cols, terms, words)
         }
-        HashSource::Table => {
-            grid_engine::<L, kernel::Table, N, G>(size, off, out, coord, emit, grads)
-        }
+        HashSource::Table => refresh_with::<L, kernel::Table, N>(idx, ent_y, cols, terms, words),
     }
 }
 
-/// Refreshes the corner words of every slab (2D cell per corner combination of the axes
-/// 2..) whose cell moved: the y index of slab `j` is `H3 = H2(x, (y + P(z)) mod 61)`, ...,
-/// from the row's lattice indices `idx`; `ent_y` holds each slab's current y. The corner
-/// hashes of a vector of columns come from the batch kernel's hash (`S::corners` of the
-/// columns' 2D cells), the column terms `[ix, fx, f1x]` from the block's arrays.
+/// Refreshes the corner words of every slab whose cell moved: the y index of slab `j` is
+/// `H3 = H2(x, (y + P(z)) mod 61)`, ..., from the row's lattice indices `idx`; `ent_y`
+/// holds each slab's current y. The corner hashes of a vector of columns come from the
+/// batch kernel's hash (`S::corners` of the columns' 2D cells), the column terms
+/// `[ix, fx, f1x]` from the block's arrays.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn refresh<L: Lane, S: kernel::Strategy, const N: usize>(
+fn refresh_with<L: Lane, S: kernel::Strategy, const N: usize>(
     idx: &[u32; 4],
     ent_y: &mut [u32; SLABS],
     cols: usize,
-    [ix, fx, f1x]: [&[f32]; 3],
+    terms: [&[f32]; 3],
     words: &mut [u32],
 ) where
     Dim<N>: GridScratch,
 {
-    let lanes = L::LANES;
-    let block = <Dim<N> as GridScratch>::COLS;
     for (j, slab_y) in ent_y.iter_mut().enumerate().take(1 << N.saturating_sub(2)) {
         let mut acc = 0;
         for k in (2..N).rev() {
@@ -766,25 +774,43 @@ fn refresh<L: Lane, S: kernel::Strategy, const N: usize>(
             continue;
         }
         *slab_y = y;
-        for jv in 0..block / lanes {
-            let v = jv * lanes;
-            if v >= cols {
-                break;
-            }
-            let h = S::corners::<L, 2>(&[L::load(&ix[v..]), L::splat(y as f32)]);
-            let (f, f1) = (L::load(&fx[v..]), L::load(&f1x[v..]));
-            // The slab's corners: corner `c` of the 2D cell is corner `4j + c`.
-            for (c, &h) in h.iter().enumerate().take(4) {
-                let corner = 4 * j + c;
-                if corner < 1 << N {
-                    let bit = S::BASE[c];
-                    let d = if c & 1 == 0 { f } else { f1 };
-                    let base = corner * N * block + v;
-                    L::store_bits(d.flip(L::bit_to_sign(h, bit)).to_bits(), &mut words[base..]);
-                    for k in 1..N {
-                        let sign = L::bit_to_sign(h, bit + k as u32);
-                        L::store_bits(sign, &mut words[base + k * block..]);
-                    }
+        slab_words::<L, S, N>(j, y, cols, terms, words);
+    }
+}
+
+/// The corner words of slab `j`, whose 2D cells are at row `y`: the hashes of a vector of
+/// columns from `S::corners` of the columns' 2D cells.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn slab_words<L: Lane, S: kernel::Strategy, const N: usize>(
+    j: usize,
+    y: u32,
+    cols: usize,
+    [ix, fx, f1x]: [&[f32]; 3],
+    words: &mut [u32],
+) where
+    Dim<N>: GridScratch,
+{
+    let lanes = L::LANES;
+    let block = <Dim<N> as GridScratch>::COLS;
+    for jv in 0..block / lanes {
+        let v = jv * lanes;
+        if v >= cols {
+            break;
+        }
+        let h = S::corners::<L, 2>(&[L::load(&ix[v..]), L::splat(y as f32)]);
+        let (f, f1) = (L::load(&fx[v..]), L::load(&f1x[v..]));
+        // The slab's corners: corner `c` of the 2D cell is corner `4j + c`.
+        for (c, &h) in h.iter().enumerate().take(4) {
+            let corner = 4 * j + c;
+            if corner < 1 << N {
+                let bit = S::BASE[c];
+                let d = if c & 1 == 0 { f } else { f1 };
+                let base = corner * N * block + v;
+                L::store_bits(d.flip(L::bit_to_sign(h, bit)).to_bits(), &mut words[base..]);
+                for k in 1..N {
+                    let sign = L::bit_to_sign(h, bit + k as u32);
+                    L::store_bits(sign, &mut words[base + k * block..]);
                 }
             }
         }
