@@ -298,16 +298,24 @@ macro_rules! avx512_isa {
                 }
                 // SAFETY: the detection found the entry's features on this CPU and
                 // operating system.
-                unsafe { $entry(job) };
+                unsafe { $entry::run(job) };
                 None
             }
         }
 
-        /// The instruction set's one entry point: the job's generic code, inlined here,
-        /// compiled for its features.
-        #[target_feature(enable = $features)]
-        fn $entry<J: Job<$isa>>(job: J) {
-            job.run();
+        /// The instruction set's one entry point, in a module of its own so that rustc
+        /// gives its code a codegen unit of its own (instances of a generic function go to
+        /// the unit of the module that defines it; with both entries in this module, one
+        /// unit held half the library and kept one core busy after the others were done).
+        mod $entry {
+            use crate::lane::Job;
+
+            /// The job's generic code, inlined here, compiled for the instruction set's
+            /// features.
+            #[target_feature(enable = $features)]
+            pub(super) fn run<J: Job<super::$isa>>(job: J) {
+                job.run();
+            }
         }
     };
 }

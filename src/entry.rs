@@ -6,77 +6,98 @@
 //! crate that calls it. With them inline, `cargo build --release --tests` from a clean
 //! target took 26 minutes on 2 cores; a call per fill costs nothing next to the fill.
 
-use crate::dispatch::{self, Avx2, Avx512, Avx512Vbmi, Native};
-use crate::fill::{BatchJob, HashSource, LengthMismatch, NoisePoints, Points, check_lengths, lens};
+use crate::dispatch;
+use crate::fill::{HashSource, LengthMismatch, NoisePoints};
 use crate::fractal::{Fractal, FractalPoints};
-use crate::grid::{GradFill, GradJob, Grid, GridFill, GridJob, GridMismatch, GridScratch};
-use crate::lane::Batch;
-use crate::lane::Dim;
+use crate::grid::{Grid, GridMismatch};
 use crate::modified::ModifiedNoise;
 
-/// The batch fill of `points` at the points of `inputs`, after the length check.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn points<P: Points<N, G>, const N: usize, const G: usize>(
-    function: &'static str,
-    points: P,
-    inputs: [&[f32]; N],
-    out: &mut [f32],
-    grads: [&mut [f32]; G],
-) -> Result<(), LengthMismatch>
-where
-    Native: Batch<N, G>,
-    Avx2: Batch<N, G>,
-    Avx512: Batch<N, G>,
-    Avx512Vbmi: Batch<N, G>,
-{
-    check_lengths(function, inputs, out.len(), lens(&grads))?;
-    dispatch::run(BatchJob {
-        points,
-        inputs,
-        out,
-        grads,
-    });
-    Ok(())
+/// The fills' code, one module per dimension and kind (batch, grid), each defining the
+/// same three generic functions. rustc places the instances of a generic function in the
+/// codegen unit of the module that defines it: with one definition, the build's own lanes
+/// of every fill were one unit, which one core compiled while the other idled (on builds
+/// without run-time dispatch, the whole library). The functions are not inline: one copy
+/// per job type, which the fills of one job share (`fill2`, `fill2_with` and
+/// `ModifiedNoise::fill2` are one job, the unseeded noise being the seed 0).
+macro_rules! fill_units {
+    (batch: $($batch:ident),*; grid: $($grid:ident),*) => {$(
+        mod $batch {
+            use crate::dispatch::{self, Avx2, Avx512, Avx512Vbmi, Native};
+            use crate::fill::{BatchJob, LengthMismatch, Points, check_lengths, lens};
+            use crate::lane::Batch;
+
+            /// The batch fill of `points` at the points of `inputs`, after the length check.
+            #[inline(never)]
+            pub(super) fn points<P: Points<N, G>, const N: usize, const G: usize>(
+                function: &'static str,
+                points: P,
+                inputs: [&[f32]; N],
+                out: &mut [f32],
+                grads: [&mut [f32]; G],
+            ) -> Result<(), LengthMismatch>
+            where
+                Native: Batch<N, G>,
+                Avx2: Batch<N, G>,
+                Avx512: Batch<N, G>,
+                Avx512Vbmi: Batch<N, G>,
+            {
+                check_lengths(function, inputs, out.len(), lens(&grads))?;
+                dispatch::run(BatchJob {
+                    points,
+                    inputs,
+                    out,
+                    grads,
+                });
+                Ok(())
+            }
+        }
+    )*$(
+        mod $grid {
+            use crate::dispatch;
+            use crate::fill::lens;
+            use crate::grid::{GradFill, GradJob, Grid, GridFill, GridJob, GridMismatch, GridScratch};
+            use crate::lane::Dim;
+
+            /// The value grid fill of `source`, after the length check.
+            #[inline(never)]
+            pub(super) fn grid_values<S: GridFill<N>, const N: usize>(
+                function: &'static str,
+                source: S,
+                grid: &Grid<N>,
+                out: &mut [f32],
+            ) -> Result<(), GridMismatch> {
+                grid.check(function, out.len())?;
+                dispatch::run(GridJob { source, grid, out });
+                Ok(())
+            }
+
+            /// The grid fill with a gradient of `source` (the noise or a fractal), after
+            /// the length check.
+            #[inline(never)]
+            pub(super) fn grid_grads<S: GradFill<N>, const N: usize>(
+                function: &'static str,
+                source: S,
+                grid: &Grid<N>,
+                out: &mut [f32],
+                grads: [&mut [f32]; N],
+            ) -> Result<(), GridMismatch>
+            where
+                Dim<N>: GridScratch,
+            {
+                grid.check_all(function, out.len(), lens(&grads))?;
+                dispatch::run(GradJob {
+                    source,
+                    grid,
+                    out,
+                    grads,
+                });
+                Ok(())
+            }
+        }
+    )*};
 }
 
-/// The value grid fill of `source`, after the length check.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn grid_values<S: GridFill<N>, const N: usize>(
-    function: &'static str,
-    source: S,
-    grid: &Grid<N>,
-    out: &mut [f32],
-) -> Result<(), GridMismatch> {
-    grid.check(function, out.len())?;
-    dispatch::run(GridJob { source, grid, out });
-    Ok(())
-}
-
-/// The grid fill with a gradient of `source` (the noise or a fractal), after the length
-/// check.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn grid_grads<S: GradFill<N>, const N: usize>(
-    function: &'static str,
-    source: S,
-    grid: &Grid<N>,
-    out: &mut [f32],
-    grads: [&mut [f32]; N],
-) -> Result<(), GridMismatch>
-where
-    Dim<N>: GridScratch,
-{
-    grid.check_all(function, out.len(), lens(&grads))?;
-    dispatch::run(GradJob {
-        source,
-        grid,
-        out,
-        grads,
-    });
-    Ok(())
-}
+fill_units!(batch: batch1, batch2, batch3, batch4; grid: grid1, grid2, grid3, grid4);
 
 /// The unseeded noise of the free functions.
 #[inline]
@@ -85,7 +106,7 @@ fn plain(hash: HashSource) -> NoisePoints<false> {
 }
 
 macro_rules! fill_fns {
-    ($($dim:literal: $fill:ident, $with:ident, [$($x:ident),+];)*) => {$(
+    ($($dim:literal in $unit:ident: $fill:ident, $with:ident, [$($x:ident),+];)*) => {$(
         #[doc = concat!("Fills `out[i]` with ", $dim, "D noise at the `i`-th point of the input \
             slices, with the hash source measured faster for ", $dim, "D on the lanes the fill runs on \
             (README, \"Lookup vs compute\"; the values do not depend on it).")]
@@ -96,7 +117,7 @@ macro_rules! fill_fns {
         // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
         #[allow(clippy::missing_inline_in_public_items)]
         pub fn $fill($($x: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-            points(stringify!($fill), plain(dispatch::auto_source($dim)), [$($x),+], out, [])
+            $unit::points(stringify!($fill), plain(dispatch::auto_source($dim)), [$($x),+], out, [])
         }
 
         #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
@@ -107,20 +128,20 @@ macro_rules! fill_fns {
             $($x: &[f32],)+
             out: &mut [f32],
         ) -> Result<(), LengthMismatch> {
-            points(stringify!($with), plain(hash), [$($x),+], out, [])
+            $unit::points(stringify!($with), plain(hash), [$($x),+], out, [])
         }
     )*};
 }
 
 fill_fns! {
-    1: fill1, fill1_with, [xs];
-    2: fill2, fill2_with, [xs, ys];
-    3: fill3, fill3_with, [xs, ys, zs];
-    4: fill4, fill4_with, [xs, ys, zs, ws];
+    1 in batch1: fill1, fill1_with, [xs];
+    2 in batch2: fill2, fill2_with, [xs, ys];
+    3 in batch3: fill3, fill3_with, [xs, ys, zs];
+    4 in batch4: fill4, fill4_with, [xs, ys, zs, ws];
 }
 
 macro_rules! grid_fns {
-    ($($dim:literal: $fill:ident, $with:ident;)*) => {$(
+    ($($dim:literal in $unit:ident: $fill:ident, $with:ident;)*) => {$(
         #[doc = concat!("Fills `out` with ", $dim, "D noise at every sample of `grid` (layout and \
             coordinates as [`Grid`] documents), with the default [`HashSource`].")]
         ///
@@ -130,23 +151,23 @@ macro_rules! grid_fns {
         // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
         #[allow(clippy::missing_inline_in_public_items)]
         pub fn $fill(grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
-            grid_values(stringify!($fill), plain(HashSource::default()), grid, out)
+            $unit::grid_values(stringify!($fill), plain(HashSource::default()), grid, out)
         }
 
         #[doc = concat!("[`", stringify!($fill), "`] with the hash source chosen explicitly.")]
         // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
         #[allow(clippy::missing_inline_in_public_items)]
         pub fn $with(hash: HashSource, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
-            grid_values(stringify!($with), plain(hash), grid, out)
+            $unit::grid_values(stringify!($with), plain(hash), grid, out)
         }
     )*};
 }
 
 grid_fns! {
-    1: fill_grid1, fill_grid1_with;
-    2: fill_grid2, fill_grid2_with;
-    3: fill_grid3, fill_grid3_with;
-    4: fill_grid4, fill_grid4_with;
+    1 in grid1: fill_grid1, fill_grid1_with;
+    2 in grid2: fill_grid2, fill_grid2_with;
+    3 in grid3: fill_grid3, fill_grid3_with;
+    4 in grid4: fill_grid4, fill_grid4_with;
 }
 
 impl ModifiedNoise {
@@ -181,8 +202,8 @@ impl ModifiedNoise {
 }
 
 macro_rules! noise_fills {
-    ($($dim:literal: $noise_d:ident $fill:ident $fill_d:ident $grid:ident $grid_d:ident
-        [$($xs:ident),+];)*) => {
+    ($($dim:literal in $b:ident, $g:ident: $noise_d:ident $fill:ident $fill_d:ident $grid:ident
+        $grid_d:ident [$($xs:ident),+];)*) => {
         impl ModifiedNoise {$(
             #[doc = concat!("Fills `out[i]` with ", $dim, "D noise at the `i`-th point of the input \
                 slices, as [`fill", $dim, "`](crate::fill", $dim, ") does, with this seed and hash source.")]
@@ -193,7 +214,7 @@ macro_rules! noise_fills {
             // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
             #[allow(clippy::missing_inline_in_public_items)]
             pub fn $fill(&self, $($xs: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-                points(concat!("ModifiedNoise::", stringify!($fill)), self.points($dim), [$($xs),+], out, [])
+                $b::points(concat!("ModifiedNoise::", stringify!($fill)), self.points($dim), [$($xs),+], out, [])
             }
 
             #[doc = concat!("Fills `out[i]` with ", $dim, "D noise and `grad[k][i]` with its \
@@ -211,7 +232,7 @@ macro_rules! noise_fills {
                 out: &mut [f32],
                 grad: [&mut [f32]; $dim],
             ) -> Result<(), LengthMismatch> {
-                points(concat!("ModifiedNoise::", stringify!($fill_d)), self.points_d(), [$($xs),+], out, grad)
+                $b::points(concat!("ModifiedNoise::", stringify!($fill_d)), self.points_d(), [$($xs),+], out, grad)
             }
 
             #[doc = concat!("Fills `out` with ", $dim, "D noise at every sample of `grid`, as \
@@ -224,7 +245,7 @@ macro_rules! noise_fills {
             // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
             #[allow(clippy::missing_inline_in_public_items)]
             pub fn $grid(&self, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
-                grid_values(concat!("ModifiedNoise::", stringify!($grid)), self.points_grid(), grid, out)
+                $g::grid_values(concat!("ModifiedNoise::", stringify!($grid)), self.points_grid(), grid, out)
             }
 
             #[doc = concat!("Fills `out` with ", $dim, "D noise and `grad[k]` with its derivative \
@@ -247,22 +268,22 @@ macro_rules! noise_fills {
                 out: &mut [f32],
                 grad: [&mut [f32]; $dim],
             ) -> Result<(), GridMismatch> {
-                grid_grads(concat!("ModifiedNoise::", stringify!($grid_d)), self.points_d(), grid, out, grad)
+                $g::grid_grads(concat!("ModifiedNoise::", stringify!($grid_d)), self.points_d(), grid, out, grad)
             }
         )*}
     };
 }
 
 noise_fills! {
-    1: noise1_d fill1 fill1_d fill_grid1 fill_grid1_d [xs];
-    2: noise2_d fill2 fill2_d fill_grid2 fill_grid2_d [xs, ys];
-    3: noise3_d fill3 fill3_d fill_grid3 fill_grid3_d [xs, ys, zs];
-    4: noise4_d fill4 fill4_d fill_grid4 fill_grid4_d [xs, ys, zs, ws];
+    1 in batch1, grid1: noise1_d fill1 fill1_d fill_grid1 fill_grid1_d [xs];
+    2 in batch2, grid2: noise2_d fill2 fill2_d fill_grid2 fill_grid2_d [xs, ys];
+    3 in batch3, grid3: noise3_d fill3 fill3_d fill_grid3 fill_grid3_d [xs, ys, zs];
+    4 in batch4, grid4: noise4_d fill4 fill4_d fill_grid4 fill_grid4_d [xs, ys, zs, ws];
 }
 
 macro_rules! fractal_fills {
-    ($($dim:literal: $eval_d:ident $fill:ident $fill_d:ident $grid:ident $grid_d:ident
-        [$($xs:ident),+];)*) => {
+    ($($dim:literal in $b:ident, $g:ident: $eval_d:ident $fill:ident $fill_d:ident $grid:ident
+        $grid_d:ident [$($xs:ident),+];)*) => {
         impl Fractal {$(
             #[doc = concat!("Fills `out[i]` with the fractal at the `i`-th point of the inputs, as [`",
                 "fill", stringify!($dim), "`](crate::fill", stringify!($dim), ") does for noise.")]
@@ -273,7 +294,7 @@ macro_rules! fractal_fills {
             // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
             #[allow(clippy::missing_inline_in_public_items)]
             pub fn $fill(&self, $($xs: &[f32],)+ out: &mut [f32]) -> Result<(), LengthMismatch> {
-                points(concat!("Fractal::", stringify!($fill)), FractalPoints::<false>(self), [$($xs),+], out, [])
+                $b::points(concat!("Fractal::", stringify!($fill)), FractalPoints::<false>(self), [$($xs),+], out, [])
             }
 
             #[doc = concat!("Fills `out[i]` with the fractal and `grad[k][i]` with its derivative along \
@@ -290,7 +311,7 @@ macro_rules! fractal_fills {
                 out: &mut [f32],
                 grad: [&mut [f32]; $dim],
             ) -> Result<(), LengthMismatch> {
-                points(concat!("Fractal::", stringify!($fill_d)), FractalPoints::<true>(self), [$($xs),+], out, grad)
+                $b::points(concat!("Fractal::", stringify!($fill_d)), FractalPoints::<true>(self), [$($xs),+], out, grad)
             }
 
             #[doc = concat!("Fills `out` with the fractal at every sample of `grid`, as [`",
@@ -304,7 +325,7 @@ macro_rules! fractal_fills {
             // Not `#[inline]`: a fill is compiled once, in this crate (see `entry.rs`).
             #[allow(clippy::missing_inline_in_public_items)]
             pub fn $grid(&self, grid: &Grid<$dim>, out: &mut [f32]) -> Result<(), GridMismatch> {
-                grid_values(concat!("Fractal::", stringify!($grid)), FractalPoints::<false>(self), grid, out)
+                $g::grid_values(concat!("Fractal::", stringify!($grid)), FractalPoints::<false>(self), grid, out)
             }
 
             #[doc = concat!("Fills `out` with the fractal and `grad[k]` with its derivative along axis \
@@ -326,15 +347,15 @@ macro_rules! fractal_fills {
                 out: &mut [f32],
                 grad: [&mut [f32]; $dim],
             ) -> Result<(), GridMismatch> {
-                grid_grads(concat!("Fractal::", stringify!($grid_d)), FractalPoints::<true>(self), grid, out, grad)
+                $g::grid_grads(concat!("Fractal::", stringify!($grid_d)), FractalPoints::<true>(self), grid, out, grad)
             }
         )*}
     };
 }
 
 fractal_fills! {
-    1: eval1_d fill1 fill1_d fill_grid1 fill_grid1_d [xs];
-    2: eval2_d fill2 fill2_d fill_grid2 fill_grid2_d [xs, ys];
-    3: eval3_d fill3 fill3_d fill_grid3 fill_grid3_d [xs, ys, zs];
-    4: eval4_d fill4 fill4_d fill_grid4 fill_grid4_d [xs, ys, zs, ws];
+    1 in batch1, grid1: eval1_d fill1 fill1_d fill_grid1 fill_grid1_d [xs];
+    2 in batch2, grid2: eval2_d fill2 fill2_d fill_grid2 fill_grid2_d [xs, ys];
+    3 in batch3, grid3: eval3_d fill3 fill3_d fill_grid3 fill_grid3_d [xs, ys, zs];
+    4 in batch4, grid4: eval4_d fill4 fill4_d fill_grid4 fill_grid4_d [xs, ys, zs, ws];
 }
