@@ -154,35 +154,59 @@ fn grid_paths_give_the_same_bits() {
     }
 }
 
-#[test]
-fn ranges_hold() {
-    let mut rng = Rng(0x2A26E);
+/// Every fractal stays in its range at 3000 points in `dim` dimensions (NaN where an
+/// octave's coordinate overflows). (One test per dimension, so that the test threads share
+/// the work: in a debug build this was the slowest test of the file.)
+fn ranges_hold(dim: usize) {
+    let mut rng = Rng(0x2A26E ^ dim as u64);
     for f in fractals() {
         let (lo, hi) = if matches!(f.kind, FractalKind::Fbm | FractalKind::DampedFbm) {
             (-1.0, 1.0)
         } else {
             (0.0, 1.0)
         };
-        for dim in 1..=4 {
-            for _ in 0..3000 {
-                let p = rng.point();
-                let v = scalar(&f, dim, &p[..dim]);
-                // Octave coordinates are p * freq_o; where that overflows, the octave (and
-                // the sum) is NaN, as for infinite input.
-                let fmax = (1..f.octaves.clamp(1, 32))
-                    .fold(1.0f32, |a, _| a * f.lacunarity.abs().max(1.0));
-                if p[..dim].iter().all(|c| (c * fmax).is_finite()) {
-                    assert!(
-                        (lo..=hi).contains(&v),
-                        "{f:?} {dim}D at {}: {v}",
-                        fmt_point(dim, &p)
-                    );
-                } else {
-                    assert!(v.is_nan() || f.octaves == 0, "{f:?} {dim}D: {v}");
-                }
+        for _ in 0..3000 {
+            let p = rng.point();
+            let v = scalar(&f, dim, &p[..dim]);
+            // Octave coordinates are p * freq_o; where that overflows, the octave (and
+            // the sum) is NaN, as for infinite input.
+            let fmax =
+                (1..f.octaves.clamp(1, 32)).fold(1.0f32, |a, _| a * f.lacunarity.abs().max(1.0));
+            if p[..dim].iter().all(|c| (c * fmax).is_finite()) {
+                assert!(
+                    (lo..=hi).contains(&v),
+                    "{f:?} {dim}D at {}: {v}",
+                    fmt_point(dim, &p)
+                );
+            } else {
+                assert!(v.is_nan() || f.octaves == 0, "{f:?} {dim}D: {v}");
             }
         }
     }
+}
+
+#[test]
+fn ranges_hold_1d() {
+    ranges_hold(1);
+}
+
+#[test]
+fn ranges_hold_2d() {
+    ranges_hold(2);
+}
+
+#[test]
+fn ranges_hold_3d() {
+    ranges_hold(3);
+}
+
+#[test]
+fn ranges_hold_4d() {
+    ranges_hold(4);
+}
+
+#[test]
+fn exact_values_of_small_fractals() {
     // No octaves: 0. One octave of fBm is the noise divided by its bound.
     assert_eq!(Fractal::fbm(0).eval2(0.3, 0.4), 0.0);
     assert_eq!(Fractal::fbm(1).eval1(0.5), 1.0);

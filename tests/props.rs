@@ -5,16 +5,36 @@ mod common;
 
 use common::{Rng, fill_bytes, props};
 
-#[test]
-fn points_every_dimension() {
-    let mut rng = Rng(0x9A0B5);
-    for dim in 1..=4 {
-        for _ in 0..8_000 {
-            let p: [[f32; 4]; 8] = std::array::from_fn(|_| rng.point());
-            props::check_points(dim, &p);
-            props::check_seeded(dim, rng.next_u64() as u32, &p);
-        }
+/// 8000 rounds of 8 points in `dim` dimensions, unseeded and seeded. (One test per
+/// dimension, so that the test threads share the work: in a debug build this file was the
+/// slowest of `cargo test`.)
+fn points(dim: usize) {
+    let mut rng = Rng(0x9A0B5 ^ dim as u64);
+    for _ in 0..8_000 {
+        let p: [[f32; 4]; 8] = std::array::from_fn(|_| rng.point());
+        props::check_points(dim, &p);
+        props::check_seeded(dim, rng.next_u64() as u32, &p);
     }
+}
+
+#[test]
+fn points_1d() {
+    points(1);
+}
+
+#[test]
+fn points_2d() {
+    points(2);
+}
+
+#[test]
+fn points_3d() {
+    points(3);
+}
+
+#[test]
+fn points_4d() {
+    points(4);
 }
 
 #[test]
