@@ -488,9 +488,9 @@ fn axis_terms<L: Lane>(
     }
 }
 
-/// The grid engine, on which every grid fill runs. For every sample, `emit.emit(noise, old)` gives the value stored over
-/// the `old` value of `out` (the noise at coordinate `coord(k, t)` on each axis `k`, with
-/// the lattice offsets `off` of a seed).
+/// The grid engine, on which every grid fill runs. For every sample, `emit.emit(noise,
+/// old)` gives the value stored over the `old` value of `out` (the noise at coordinate
+/// `coord(k, t)` on each axis `k`, with the lattice offsets `off` of a seed).
 ///
 /// Per block of columns: the column terms once; then the last axis (y in 2D, z in 3D, w in
 /// 4D) in runs of samples with one lattice index, their terms on lanes; per run, each row
@@ -504,10 +504,11 @@ fn axis_terms<L: Lane>(
 /// does), and `emit.emit_d` gives what is stored in `out` and `grads`. With `G = 0`,
 /// `grads` is empty.
 ///
-/// The hash is that of `hash`, a run-time choice inside the slab refresh (once per slab and
-/// cell), not a type parameter of the engine: a grid hashes once per cell, so one engine
-/// serves both sources, and the library holds one copy of it per lanes, dimension and
-/// output, not two (the grids' counts of `cargo bench --bench instructions` unchanged).
+/// The hash is that of `hash`, a run-time choice once per slab refresh (per row of the
+/// middle axes and run of the last), not a type parameter of the engine: a grid hashes
+/// once per cell, so one engine serves both sources, and the library holds one copy of it
+/// per lanes, dimension and output, not two (the grids' counts of `cargo bench --bench
+/// instructions` unchanged).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
@@ -759,11 +760,13 @@ fn refresh_with<L: Lane, S: kernel::Strategy, const N: usize>(
     idx: &[u32; 4],
     ent_y: &mut [u32; SLABS],
     cols: usize,
-    terms: [&[f32]; 3],
+    [ix, fx, f1x]: [&[f32]; 3],
     words: &mut [u32],
 ) where
     Dim<N>: GridScratch,
 {
+    let lanes = L::LANES;
+    let block = <Dim<N> as GridScratch>::COLS;
     for (j, slab_y) in ent_y.iter_mut().enumerate().take(1 << N.saturating_sub(2)) {
         let mut acc = 0;
         for k in (2..N).rev() {
@@ -774,43 +777,25 @@ fn refresh_with<L: Lane, S: kernel::Strategy, const N: usize>(
             continue;
         }
         *slab_y = y;
-        slab_words::<L, S, N>(j, y, cols, terms, words);
-    }
-}
-
-/// The corner words of slab `j`, whose 2D cells are at row `y`: the hashes of a vector of
-/// columns from `S::corners` of the columns' 2D cells.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn slab_words<L: Lane, S: kernel::Strategy, const N: usize>(
-    j: usize,
-    y: u32,
-    cols: usize,
-    [ix, fx, f1x]: [&[f32]; 3],
-    words: &mut [u32],
-) where
-    Dim<N>: GridScratch,
-{
-    let lanes = L::LANES;
-    let block = <Dim<N> as GridScratch>::COLS;
-    for jv in 0..block / lanes {
-        let v = jv * lanes;
-        if v >= cols {
-            break;
-        }
-        let h = S::corners::<L, 2>(&[L::load(&ix[v..]), L::splat(y as f32)]);
-        let (f, f1) = (L::load(&fx[v..]), L::load(&f1x[v..]));
-        // The slab's corners: corner `c` of the 2D cell is corner `4j + c`.
-        for (c, &h) in h.iter().enumerate().take(4) {
-            let corner = 4 * j + c;
-            if corner < 1 << N {
-                let bit = S::BASE[c];
-                let d = if c & 1 == 0 { f } else { f1 };
-                let base = corner * N * block + v;
-                L::store_bits(d.flip(L::bit_to_sign(h, bit)).to_bits(), &mut words[base..]);
-                for k in 1..N {
-                    let sign = L::bit_to_sign(h, bit + k as u32);
-                    L::store_bits(sign, &mut words[base + k * block..]);
+        for jv in 0..block / lanes {
+            let v = jv * lanes;
+            if v >= cols {
+                break;
+            }
+            let h = S::corners::<L, 2>(&[L::load(&ix[v..]), L::splat(y as f32)]);
+            let (f, f1) = (L::load(&fx[v..]), L::load(&f1x[v..]));
+            // The slab's corners: corner `c` of the 2D cell is corner `4j + c`.
+            for (c, &h) in h.iter().enumerate().take(4) {
+                let corner = 4 * j + c;
+                if corner < 1 << N {
+                    let bit = S::BASE[c];
+                    let d = if c & 1 == 0 { f } else { f1 };
+                    let base = corner * N * block + v;
+                    L::store_bits(d.flip(L::bit_to_sign(h, bit)).to_bits(), &mut words[base..]);
+                    for k in 1..N {
+                        let sign = L::bit_to_sign(h, bit + k as u32);
+                        L::store_bits(sign, &mut words[base + k * block..]);
+                    }
                 }
             }
         }
