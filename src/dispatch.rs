@@ -215,12 +215,16 @@ pub(crate) fn run<J: Job<Native> + Job<Avx2> + Job<Avx512> + Job<Avx512Vbmi>>(jo
 /// The hash source of the value fills of dimension `dim` (1 to 4) that have none fixed
 /// (the free `fill1..4` and `ModifiedNoise`'s fills without `with_hash`): per path and
 /// dimension, the faster one in the `sources` workloads of the peer comparison (`cd compare
-/// && cargo bench`; README, "Lookup vs compute"). Build lanes: [`HashSource::DEFAULT`].
+/// && cargo bench`; README, "Lookup vs compute"). Build lanes: [`HashSource::DEFAULT`],
+/// but on aarch64 per dimension, from the instruction counts of `python3
+/// benches/count_qemu.py` (no aarch64 CPU to time on; README, "Lookup vs compute").
 /// The values do not depend on it.
 #[inline]
 pub(crate) fn auto_source(dim: usize) -> HashSource {
     use HashSource::{Compute as C, Table as T};
     let by_dim = match dispatch() {
+        // NEON: the compute executes fewer instructions in 1D and 4D, the table in 2D and 3D.
+        Dispatch::Build if cfg!(target_arch = "aarch64") => [C, T, T, C],
         Dispatch::Build => return HashSource::DEFAULT,
         // i16 compute or gathers of the packed tables: on AMD's CPUs the compute in every
         // dimension (the gathers are slower there), elsewhere gathers in 2D and 3D.

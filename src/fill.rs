@@ -26,7 +26,9 @@ use crate::lane::{Batch, Job, Lane, MAX_LANES};
 /// [`Fractal`](crate::Fractal)'s default) is `Compute` on the dispatched paths and
 /// [`HashSource::DEFAULT`] on the build's lanes: `Compute` on x86 (since the 16-bit hash
 /// of the SSE2 lanes, it is ahead of the table in 2D to 4D), `Table` on the other 4-lane
-/// builds (NEON, simd128: unmeasured since, their fills hash in `f32`). Grid fills hash
+/// builds (NEON, simd128; their lanes hash in `f32`). On aarch64 the fills that take no
+/// source pick per dimension, by instruction counts under QEMU: `Compute` in 1D and 4D,
+/// `Table` in 2D and 3D (README, "Lookup vs compute"). Grid fills hash
 /// once per cell, so there the choice does not matter (equal instruction counts, `cargo
 /// bench --bench instructions`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
