@@ -26,6 +26,20 @@ pub extern "C" fn mnoise_count_mark() {
     black_box(());
 }
 
+/// One case: `fill` once outside the markers (so that the count has no first-call
+/// effects), then once between them; its name appended to `names`.
+fn case<E: core::fmt::Debug>(
+    names: &mut Vec<String>,
+    name: String,
+    mut fill: impl FnMut() -> Result<(), E>,
+) {
+    fill().expect("equal lengths");
+    mnoise_count_mark();
+    black_box(fill()).expect("equal lengths");
+    mnoise_count_mark();
+    names.push(name);
+}
+
 fn main() {
     // Points in [-100, 100), from a fixed linear congruential sequence.
     let mut state = 0x2545_f491_u32;
@@ -36,68 +50,60 @@ fn main() {
     let axes: [Vec<f32>; 4] = core::array::from_fn(|_| (0..N).map(|_| next()).collect());
     let [xs, ys, zs, ws] = [&axes[0][..], &axes[1][..], &axes[2][..], &axes[3][..]];
     let mut out = vec![0f32; N];
+    let mut grads = [vec![0f32; N], vec![0f32; N], vec![0f32; N], vec![0f32; N]];
     let mut names = Vec::new();
-    let mut sum = 0f32;
-    // The loop's and the marker's own cost, subtracted by the script.
+    // The markers' own cost, subtracted by the script.
     mnoise_count_mark();
     mnoise_count_mark();
     names.push("baseline".to_string());
     for dim in 1..=4 {
         for (source, label) in SOURCES {
-            let run = |out: &mut [f32]| match dim {
-                1 => mnoise::fill1_with(source, xs, out),
-                2 => mnoise::fill2_with(source, xs, ys, out),
-                3 => mnoise::fill3_with(source, xs, ys, zs, out),
-                _ => mnoise::fill4_with(source, xs, ys, zs, ws, out),
-            };
-            // Once outside the markers, so that the count has no first-call effects.
-            run(&mut out).expect("equal lengths");
-            mnoise_count_mark();
-            run(black_box(&mut out)).expect("equal lengths");
-            mnoise_count_mark();
-            sum += out.iter().sum::<f32>();
-            names.push(format!("fill{dim}_with {label}"));
+            case(&mut names, format!("fill{dim}_with {label}"), || {
+                let out = black_box(&mut out[..]);
+                match dim {
+                    1 => mnoise::fill1_with(source, xs, out),
+                    2 => mnoise::fill2_with(source, xs, ys, out),
+                    3 => mnoise::fill3_with(source, xs, ys, zs, out),
+                    _ => mnoise::fill4_with(source, xs, ys, zs, ws, out),
+                }
+            });
         }
     }
     // The fills that take no source (the choice of `dispatch::auto_source`).
     for dim in 1..=4 {
-        let run = |out: &mut [f32]| match dim {
-            1 => mnoise::fill1(xs, out),
-            2 => mnoise::fill2(xs, ys, out),
-            3 => mnoise::fill3(xs, ys, zs, out),
-            _ => mnoise::fill4(xs, ys, zs, ws, out),
-        };
-        run(&mut out).expect("equal lengths");
-        mnoise_count_mark();
-        run(black_box(&mut out)).expect("equal lengths");
-        mnoise_count_mark();
-        sum += out.iter().sum::<f32>();
-        names.push(format!("fill{dim} (no source given)"));
+        case(&mut names, format!("fill{dim} (no source given)"), || {
+            let out = black_box(&mut out[..]);
+            match dim {
+                1 => mnoise::fill1(xs, out),
+                2 => mnoise::fill2(xs, ys, out),
+                3 => mnoise::fill3(xs, ys, zs, out),
+                _ => mnoise::fill4(xs, ys, zs, ws, out),
+            }
+        });
     }
     // The fills with a gradient (their default source is `HashSource::default()`).
-    let mut grads = [vec![0f32; N], vec![0f32; N], vec![0f32; N], vec![0f32; N]];
     for dim in 1..=4 {
         for (source, label) in SOURCES {
             let noise = mnoise::ModifiedNoise::new(0).with_hash(source);
-            let run = |out: &mut [f32], g: &mut [Vec<f32>; 4]| {
-                let [a, b, c, d] = g;
-                match dim {
-                    1 => noise.fill1_d(xs, out, [a]),
-                    2 => noise.fill2_d(xs, ys, out, [a, b]),
-                    3 => noise.fill3_d(xs, ys, zs, out, [a, b, c]),
-                    _ => noise.fill4_d(xs, ys, zs, ws, out, [a, b, c, d]),
-                }
-            };
-            run(&mut out, &mut grads).expect("equal lengths");
-            mnoise_count_mark();
-            run(black_box(&mut out), &mut grads).expect("equal lengths");
-            mnoise_count_mark();
-            sum += out.iter().sum::<f32>() + grads.iter().flatten().sum::<f32>();
-            names.push(format!("ModifiedNoise::fill{dim}_d {label}"));
+            case(
+                &mut names,
+                format!("ModifiedNoise::fill{dim}_d {label}"),
+                || {
+                    let out = black_box(&mut out[..]);
+                    let [a, b, c, d] = &mut grads;
+                    match dim {
+                        1 => noise.fill1_d(xs, out, [a]),
+                        2 => noise.fill2_d(xs, ys, out, [a, b]),
+                        3 => noise.fill3_d(xs, ys, zs, out, [a, b, c]),
+                        _ => noise.fill4_d(xs, ys, zs, ws, out, [a, b, c, d]),
+                    }
+                },
+            );
         }
     }
     for name in &names {
         println!("{name}");
     }
-    eprintln!("{N} points per case, checksum {sum}");
+    let sum: f32 = out.iter().chain(grads.iter().flatten()).sum();
+    eprintln!("{N} points per case, checksum of the last outputs {sum}");
 }
