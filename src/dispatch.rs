@@ -222,10 +222,15 @@ pub(crate) fn run<J: Job<Native> + Job<Avx2> + Job<Avx512> + Job<Avx512Vbmi>>(jo
 #[inline]
 pub(crate) fn auto_source(dim: usize) -> HashSource {
     use HashSource::{Compute as C, Table as T};
+    /// The build's lanes: NEON's compute executes fewer instructions in 1D and 4D, its
+    /// table in 2D and 3D; elsewhere one source for every dimension.
+    const BUILD: [HashSource; 4] = if cfg!(target_arch = "aarch64") {
+        [C, T, T, C]
+    } else {
+        [HashSource::DEFAULT; 4]
+    };
     let by_dim = match dispatch() {
-        // NEON: the compute executes fewer instructions in 1D and 4D, the table in 2D and 3D.
-        Dispatch::Build if cfg!(target_arch = "aarch64") => [C, T, T, C],
-        Dispatch::Build => return HashSource::DEFAULT,
+        Dispatch::Build => BUILD,
         // i16 compute or gathers of the packed tables: on AMD's CPUs the compute in every
         // dimension (the gathers are slower there), elsewhere gathers in 2D and 3D.
         Dispatch::Avx2 if gathers_slow() => [C, C, C, C],
