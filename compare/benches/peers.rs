@@ -136,8 +136,8 @@ fn mnoise_rows<'a>(
 }
 
 /// Times the queued implementations of one workload round-robin: RUNS rounds, each running
-/// every implementation once (repeating its fill for at least MIN_RUN_NS), best round per
-/// implementation. Interleaving makes a slow phase of a shared machine hit all of them alike,
+/// every implementation once (repeating its fill for at least MIN_RUN_NS) in an order
+/// shuffled per round, best round per implementation. Interleaving makes a slow phase of a shared machine hit all of them alike,
 /// so the ratios hold even when the absolute numbers drift.
 fn flush(pending: Vec<Pending>, out: &mut [f32], log: &mut dyn Write, rows: &mut Vec<Row>) {
     // COMPARE_FILTER: a substring of the workloads to run; COMPARE_IMPL: of the implementations.
@@ -157,8 +157,19 @@ fn flush(pending: Vec<Pending>, out: &mut [f32], log: &mut dyn Write, rows: &mut
     let mut best = vec![f64::INFINITY; queue.len()];
     let mut sums = vec![Vec::with_capacity(RUNS); queue.len()];
     let mut lattice0 = vec![None; queue.len()];
+    // Each round runs the implementations in another order (a fixed pseudo-random
+    // shuffle), so that none always runs first or always after the same one: on the Xeon,
+    // the first of a round of 1M-point fills (after the slowest peer of the previous round)
+    // ran 5 to 12% slower than the same fill elsewhere in the round.
+    let mut order: Vec<usize> = (0..queue.len()).collect();
+    let mut seed = 0x9E37_79B9_7F4A_7C15u64;
     for run in 0..RUNS {
-        for (i, p) in queue.iter_mut().enumerate() {
+        for k in (1..order.len()).rev() {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            order.swap(k, ((seed >> 33) % (k as u64 + 1)) as usize);
+        }
+        for &i in &order {
+            let p = &mut queue[i];
             out.iter_mut().for_each(|v| *v = f32::NAN);
             let t = Instant::now();
             for _ in 0..reps[i] {
