@@ -4,8 +4,10 @@
 //!
 //! [`F16`] implements [`Lane`] with AVX-512F intrinsics, each the 16-lane form of the
 //! operation the AVX2 lanes (`avx2.rs`) use: `vrndscaleps` with round-down for floor (the
-//! IEEE floor, as `vroundps`), ordered compares into a mask register and a masked blend
-//! for `select`, `vcvttps2dq`, plain `+ - * /`, integer shifts and bit operations. So its
+//! IEEE floor, as `vroundps`) and to nearest for the `mod 61` quotient, `vminps` and
+//! `vmaxps` for the index clamp (a NaN gives the upper bound, as with `avx2.rs`), ordered
+//! compares into a mask register and a masked blend for `select`, `vcvttps2dq`, plain
+//! `+ - * /`, integer shifts and bit operations. So its
 //! bits are those of every other path; the tests check them on every machine that has
 //! AVX-512F. Its marker `K` picks the hash domain:
 //!
@@ -36,9 +38,9 @@
 
 use core::arch::x86_64::{
     __m512, __m512i, _CMP_GE_OQ, _CMP_LE_OQ, _CMP_LT_OQ, _MM_FROUND_NO_EXC,
-    _MM_FROUND_TO_NEG_INF, _mm_cvtsi32_si128, _mm512_add_epi32, _mm512_add_ps, _mm512_i32gather_epi32, _mm512_max_epi32, _mm512_min_epi32, _mm512_permutex2var_epi8, _mm512_and_si512,
+    _MM_FROUND_TO_NEAREST_INT, _MM_FROUND_TO_NEG_INF, _mm_cvtsi32_si128, _mm512_add_epi32, _mm512_add_ps, _mm512_i32gather_epi32, _mm512_max_epi32, _mm512_min_epi32, _mm512_permutex2var_epi8, _mm512_and_si512,
     _mm512_castps_si512, _mm512_castsi512_ps, _mm512_cmp_ps_mask, _mm512_cvttps_epi32,
-    _mm512_div_ps, _mm512_loadu_epi32, _mm512_loadu_ps, _mm512_mask_blend_ps, _mm512_mul_ps,
+    _mm512_div_ps, _mm512_loadu_epi32, _mm512_loadu_ps, _mm512_mask_blend_ps, _mm512_max_ps, _mm512_min_ps, _mm512_mul_ps,
     _mm512_or_si512, _mm512_roundscale_ps, _mm512_set1_epi32, _mm512_set1_ps, _mm512_sll_epi32,
     _mm512_srl_epi32, _mm512_storeu_epi32, _mm512_storeu_ps, _mm512_sub_ps, _mm512_xor_si512,
 };
@@ -128,6 +130,23 @@ impl<K: Kind> Lane for F16<K> {
     fn floor(self) -> Self {
         const DOWN: i32 = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
         F16::new(unsafe { _mm512_roundscale_ps::<DOWN>(self.0) })
+    }
+    #[inline(always)]
+    fn clamp_nan_high(self, lo: Self, hi: Self) -> Self {
+        // As in `avx2.rs`: `vminps(x, hi)` returns its second operand where either is NaN,
+        // so a NaN gives `hi`, as the default's `x <= hi` select; equal operands (the
+        // bounds are nonzero) give the same value either way. `vmaxps` then sees no NaN.
+        // Two operations where the default's compares and blends are four.
+        F16::new(unsafe { _mm512_max_ps(_mm512_min_ps(self.0, hi.0), lo.0) })
+    }
+    #[inline(always)]
+    fn round_small(self) -> Self {
+        // `vrndscaleps` to nearest, ties to even (as `vroundps` in `avx2.rs`): the integer
+        // the default's `1.5 * 2^23` addition gives for `|x| < 2^22`, in one operation
+        // instead of two (a zero result may be -0 where the default gives +0; see the
+        // trait).
+        const NEAREST: i32 = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+        F16::new(unsafe { _mm512_roundscale_ps::<NEAREST>(self.0) })
     }
     #[inline(always)]
     fn select_lt(a: Self, b: Self, t: Self, f: Self) -> Self {
