@@ -3,7 +3,8 @@
 //! ns/sample with the ratio of each peer to mnoise, the CPU and the RUSTFLAGS.
 //!
 //! A plain timing harness: per workload, 9 rounds that each run every implementation once
-//! (repeating its fill for at least 20 ms), best round per implementation, so that a slow
+//! (repeating its fill for at least 20 ms), in an order shuffled per round (so that none
+//! always runs first or after the same peer), best round per implementation, so that a slow
 //! phase of a shared machine hits all implementations alike. A checksum per run keeps
 //! anything from being optimized away, and all runs must agree. `COMPARE_FILTER` and
 //! `COMPARE_IMPL` (substrings) select workloads and implementations. The peers are x86-64
