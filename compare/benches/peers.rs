@@ -137,8 +137,9 @@ fn mnoise_rows<'a>(
 
 /// Times the queued implementations of one workload round-robin: RUNS rounds, each running
 /// every implementation once (repeating its fill for at least MIN_RUN_NS) in an order
-/// shuffled per round, best round per implementation. Interleaving makes a slow phase of a shared machine hit all of them alike,
-/// so the ratios hold even when the absolute numbers drift.
+/// shuffled per round, best round per implementation. Interleaving makes a slow phase of a
+/// shared machine hit all of them alike, so the ratios hold even when the absolute numbers
+/// drift.
 fn flush(pending: Vec<Pending>, out: &mut [f32], log: &mut dyn Write, rows: &mut Vec<Row>) {
     // COMPARE_FILTER: a substring of the workloads to run; COMPARE_IMPL: of the implementations.
     let skip = |var: &str, s: &str| std::env::var(var).is_ok_and(|f| !s.contains(f.as_str()));
@@ -162,11 +163,10 @@ fn flush(pending: Vec<Pending>, out: &mut [f32], log: &mut dyn Write, rows: &mut
     // the first of a round of 1M-point fills (after the slowest peer of the previous round)
     // ran 5 to 12% slower than the same fill elsewhere in the round.
     let mut order: Vec<usize> = (0..queue.len()).collect();
-    let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+    let mut rng = SplitMix(0x5EED_0DE5);
     for run in 0..RUNS {
         for k in (1..order.len()).rev() {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            order.swap(k, ((seed >> 33) % (k as u64 + 1)) as usize);
+            order.swap(k, (rng.next_u64() % (k as u64 + 1)) as usize);
         }
         for &i in &order {
             let p = &mut queue[i];
