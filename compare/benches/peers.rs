@@ -742,6 +742,13 @@ pub fn main() {
                     }
                 })
             });
+            if oct == 1 {
+                pend.push(bench(&w, "mnoise (scalar loop, table)", "loop table::noise2", None, move |o| {
+                    for i in 0..o.len() {
+                        o[i] = mnoise::table::noise2(xs[i], ys[i]);
+                    }
+                }));
+            }
             pend.push(bench(&w, "quick-noise (static)", "BatchNoise builder fill", None, move |o| {
                 qn_st_batch2(oct as usize, xs, ys, o)
             }));
@@ -809,6 +816,13 @@ pub fn main() {
                     }
                 })
             });
+            if oct == 1 {
+                pend.push(bench(&w, "mnoise (scalar loop, table)", "loop table::noise3", None, move |o| {
+                    for i in 0..o.len() {
+                        o[i] = mnoise::table::noise3(xs[i], ys[i], zs[i]);
+                    }
+                }));
+            }
             pend.push(bench(&w, "quick-noise (static)", "BatchNoise builder fill", None, move |o| {
                 qn_st_batch3(oct as usize, xs, ys, zs, o)
             }));
