@@ -240,38 +240,37 @@ impl Lane for f32 {
         let sign = bits & SIGN;
         // On x86, `t` by adding and subtracting 2^23 with the sign of `x` (the sum lies in
         // [2^23, 2^24) in magnitude, where the spacing is 1, so the first step rounds to an
-        // integer and the second is exact), and no branch. Rust's `as i32` saturates,
-        // which SSE2 cannot do in a vector, so LLVM split loops around the scalar
-        // functions into one conversion per lane: a `noise2` loop took 8.6 ns per point
-        // that way, 6.2 this way (`compare`'s `mnoise (scalar loop)` row, Xeon, default
-        // build). SSE2 only: x87 arithmetic (i586) keeps excess precision, where the
-        // addition would not round.
+        // integer and the second is exact), and no branch: |x| >= 2^23 is the last line's
+        // select. Rust's `as i32` saturates, which SSE2 cannot do in a vector, so LLVM
+        // split loops around the scalar functions into one conversion per lane: a `noise2`
+        // loop took 8.6 ns per point that way, 6.2 this way (`compare`'s `mnoise (scalar
+        // loop)` row, Xeon, default build). SSE2 only: x87 arithmetic (i586) keeps excess
+        // precision, where the addition would not round.
         #[cfg(all(
             any(target_arch = "x86", target_arch = "x86_64"),
             target_feature = "sse2"
         ))]
-        {
+        let t = {
             let big = f32::from_bits(0x4B00_0000 | sign);
-            let t = (self + big) - big;
-            let r = if t > self { t - 1.0 } else { t };
-            let r = f32::from_bits(r.to_bits() | sign);
-            if bits & !SIGN < 0x4B00_0000 { r } else { self }
-        }
-        // Elsewhere by truncation through i32 (exact for |x| < 2^23), one instruction on
-        // Arm, where the additions and the select cost 3 to 17 instructions per call more
-        // (the Cortex-M4F counts of `examples/firmware/tools/count.py`).
+            (self + big) - big
+        };
+        // Elsewhere by truncation through i32 (exact for |x| < 2^23) after an early return,
+        // one instruction on Arm, where the additions and the select cost 3 to 17
+        // instructions per call more (the Cortex-M4F counts of
+        // `examples/firmware/tools/count.py`); the last line's select then folds away.
         #[cfg(not(all(
             any(target_arch = "x86", target_arch = "x86_64"),
             target_feature = "sse2"
         )))]
-        {
+        let t = {
             if bits & !SIGN >= 0x4B00_0000 {
                 return self;
             }
-            let t = (self as i32) as f32;
-            let r = if t > self { t - 1.0 } else { t };
-            f32::from_bits(r.to_bits() | sign)
-        }
+            (self as i32) as f32
+        };
+        let r = if t > self { t - 1.0 } else { t };
+        let r = f32::from_bits(r.to_bits() | sign);
+        if bits & !SIGN < 0x4B00_0000 { r } else { self }
     }
     #[inline(always)]
     fn select_lt(a: Self, b: Self, t: Self, f: Self) -> Self {
