@@ -83,7 +83,7 @@ pub(crate) fn axis<L: Lane>(c: L) -> Axis<L> {
     // before rounding, as |l/61| < 2^18.1), so `r = l - 61q` is exact and in -61..=60.
     let q = (l * L::splat(INV61)).round_small();
     let r = l - q * L::splat(61.0);
-    let i = r + L::select_lt(r, L::splat(0.0), L::splat(61.0), L::splat(0.0));
+    let i = r.add61_if_negative();
     Axis { f, f1, s, i }
 }
 

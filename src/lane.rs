@@ -86,6 +86,14 @@ pub trait Lane:
         (self + Self::splat(ROUND)) - Self::splat(ROUND)
     }
 
+    /// `self + 61` in the lanes where `self < 0`, `self` elsewhere (-0 is not below 0), for
+    /// integer-valued lanes in `-61..=60`: the last step of the kernel's Euclidean `mod 61`.
+    /// A compare and a select by default.
+    #[inline(always)]
+    fn add61_if_negative(self) -> Self {
+        self + Self::select_lt(self, Self::splat(0.0), Self::splat(61.0), Self::splat(0.0))
+    }
+
     /// The kernel's value on these lanes ([`kernel::noise`](crate::kernel::noise)): one
     /// vector's kernel, and for a [`Pair`] both halves' cells at once, then each half's
     /// blend on its own ([`kernel::noise_split`](crate::kernel::noise_split)).
@@ -275,6 +283,25 @@ impl Lane for f32 {
     #[inline(always)]
     fn select_lt(a: Self, b: Self, t: Self, f: Self) -> Self {
         if a < b { t } else { f }
+    }
+    /// On x86 with SSE2, by arithmetic on the sign instead of a select: `(r + 30.5) - 30.5`
+    /// with the second 30.5 taking the sign of `r + 0.5` (negative exactly where the
+    /// integer `r` is, and positive for -0; every step is exact at these magnitudes). In
+    /// LTO builds LLVM turned the select into a branch on the coordinates' signs, which
+    /// random points mispredict: a loop of `noise3` over 1M random points took 56 ns per
+    /// point that way, 44 this way (`compare`'s `mnoise (scalar loop)` row, `--profile
+    /// bench-lto`, Xeon). A mask from an arithmetic shift of that sign is matched back into
+    /// the select (and the branch: 58 ns); arithmetic on it is not. It costs 2 instructions
+    /// per axis more than a compare and a select, 2 to 9% more per call (`cargo bench
+    /// --bench instructions`). Elsewhere the default compare and select.
+    #[cfg(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2"
+    ))]
+    #[inline(always)]
+    fn add61_if_negative(self) -> Self {
+        let half = f32::from_bits(30.5f32.to_bits() | ((self + 0.5).to_bits() & SIGN));
+        (self + 30.5) - half
     }
     #[inline(always)]
     fn select_le(a: Self, b: Self, t: Self, f: Self) -> Self {
@@ -917,6 +944,24 @@ mod tests {
         let mut got = std::vec::Vec::new();
         let lanes = hash_check::run_hash::<f32, IntHash>(&mut got);
         hash_check::check("IntHash", lanes, &got);
+    }
+
+    /// The last step of the kernel's `mod 61` on every value it can see (the integers
+    /// `-61..=60` and -0), on the scalar lane (its own form on x86) and the vectors.
+    #[test]
+    fn add61_if_negative_every_value() {
+        let xs = [-0.0f32].into_iter().chain((-61..=60).map(|r| r as f32));
+        for x in xs {
+            let want = if x < 0.0 { x + 61.0 } else { x + 0.0 };
+            let w = want.to_bits();
+            assert_eq!(x.add61_if_negative().to_bits(), w, "f32 {x:?}");
+            let x8 = f32x8::splat(x).add61_if_negative().to_array();
+            let x16 = f32x16::splat(x).add61_if_negative().to_array();
+            assert!(
+                x8.iter().chain(&x16).all(|v| v.to_bits() == w),
+                "vector {x:?}"
+            );
+        }
     }
 
     /// Every width's floor against `libm::floorf` on 16 consecutive patterns from `b`.
