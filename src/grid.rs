@@ -459,10 +459,11 @@ where
 /// The axis terms of `xs` (padded to whole vectors), on lanes, into the per-sample arrays
 /// `f`, `f1`, `s`, the fade's derivative `ds` (`30 f^2 (f - 1)^2`, as the kernel computes
 /// it) and the lattice index plus the seed offset `off`, mod 61, into `i` (an
-/// integer-valued `f32`).
+/// integer-valued `f32`), for a grid of `dims` axes.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn axis_terms<L: Lane>(
+    dims: usize,
     xs: &[f32],
     off: u32,
     f: &mut [f32],
@@ -474,7 +475,7 @@ fn axis_terms<L: Lane>(
     let lanes = L::LANES;
     let mut v = 0;
     while v < xs.len() {
-        let a = axis(L::load(&xs[v..]));
+        let a = axis(L::load(&xs[v..]), dims);
         a.f.store(&mut f[v..]);
         a.f1.store(&mut f1[v..]);
         a.s.store(&mut s[v..]);
@@ -566,6 +567,7 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
             *x = coord(0, col0 + c);
         }
         axis_terms::<L>(
+            N,
             &xs[..padded],
             off[0],
             &mut fx[..],
@@ -593,6 +595,7 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                 }
                 let padded = n.div_ceil(lanes) * lanes;
                 axis_terms::<L>(
+                    N,
                     &zc[..padded],
                     off[N - 1],
                     &mut zf[..],
@@ -616,7 +619,7 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                     let mut idx = [0u32; 4];
                     let mut r = m;
                     for k in 1..N.saturating_sub(1) {
-                        let a = axis(coord(k, r % size[k]));
+                        let a = axis(coord(k, r % size[k]), N);
                         r /= size[k];
                         ds[k] = L::splat(fade_slope(a.f, a.f1));
                         ax[k] = Axis {

@@ -68,10 +68,11 @@ impl<L: Lane> Axis<L> {
     }
 }
 
-/// The per-axis terms of coordinate `c` (docs/SPEC.md sections 1 and 3).
+/// The per-axis terms of coordinate `c` (docs/SPEC.md sections 1 and 3), for a kernel of
+/// `dims` axes ([`Lane::add61_if_negative`] may take its form from it).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-pub(crate) fn axis<L: Lane>(c: L) -> Axis<L> {
+pub(crate) fn axis<L: Lane>(c: L, dims: usize) -> Axis<L> {
     let fl = c.floor();
     let f = c - fl;
     let f1 = f - L::splat(1.0);
@@ -83,7 +84,7 @@ pub(crate) fn axis<L: Lane>(c: L) -> Axis<L> {
     // before rounding, as |l/61| < 2^18.1), so `r = l - 61q` is exact and in -61..=60.
     let q = (l * L::splat(INV61)).round_small();
     let r = l - q * L::splat(61.0);
-    let i = r.add61_if_negative();
+    let i = r.add61_if_negative(dims);
     Axis { f, f1, s, i }
 }
 
@@ -249,7 +250,7 @@ fn cell<L: Lane, S: Strategy, const N: usize>(
     let mut ax = [Axis::zero(); N];
     let mut idx = [L::splat(0.0); N];
     for k in 0..N {
-        ax[k] = axis(p[k]);
+        ax[k] = axis(p[k], N);
         idx[k] = ax[k].i;
     }
     if let Some(off) = off {
@@ -453,11 +454,15 @@ mod tests {
 
     fn check_index(c: f32) {
         let want = index_ref(c);
-        assert_eq!(axis(c).i.to_bits(), want.to_bits(), "index of {c:e}");
-        for lane in axis(f32x4::splat(c)).i.to_array() {
+        // The scalar lane's two forms of the last step (x86: 1D/2D and 3D/4D).
+        for dims in [2, 3] {
+            let i = axis(c, dims).i;
+            assert_eq!(i.to_bits(), want.to_bits(), "{dims}D index of {c:e}");
+        }
+        for lane in axis(f32x4::splat(c), 3).i.to_array() {
             assert_eq!(lane.to_bits(), want.to_bits(), "x4 index of {c:e}");
         }
-        for lane in axis(f32x8::splat(c)).i.to_array() {
+        for lane in axis(f32x8::splat(c), 3).i.to_array() {
             assert_eq!(lane.to_bits(), want.to_bits(), "x8 index of {c:e}");
         }
     }
@@ -494,9 +499,11 @@ mod tests {
         }
         // Non-finite coordinates still give an index in range (the value is NaN).
         for c in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
-            let i = axis(c).i;
-            assert!((0.0..=60.0).contains(&i), "index of {c} is {i}");
-            for lane in axis(f32x8::splat(c)).i.to_array() {
+            for dims in [2, 3] {
+                let i = axis(c, dims).i;
+                assert!((0.0..=60.0).contains(&i), "{dims}D index of {c} is {i}");
+            }
+            for lane in axis(f32x8::splat(c), 3).i.to_array() {
                 assert!((0.0..=60.0).contains(&lane), "x8 index of {c} is {lane}");
             }
         }

@@ -87,10 +87,12 @@ pub trait Lane:
     }
 
     /// `self + 61` in the lanes where `self < 0`, `self` elsewhere (-0 is not below 0), for
-    /// integer-valued lanes in `-61..=60`: the last step of the kernel's Euclidean `mod 61`.
-    /// A compare and a select by default.
+    /// integer-valued lanes in `-61..=60`: the last step of the kernel's Euclidean `mod 61`,
+    /// in a kernel of `dims` axes (a lane type may choose its form by it). A compare and a
+    /// select by default.
     #[inline(always)]
-    fn add61_if_negative(self) -> Self {
+    fn add61_if_negative(self, dims: usize) -> Self {
+        let _ = dims;
         self + Self::select_lt(self, Self::splat(0.0), Self::splat(61.0), Self::splat(0.0))
     }
 
@@ -284,7 +286,8 @@ impl Lane for f32 {
     fn select_lt(a: Self, b: Self, t: Self, f: Self) -> Self {
         if a < b { t } else { f }
     }
-    /// On x86 with SSE2, by arithmetic on the sign instead of a select: `(r + 30.5) - 30.5`
+    /// On x86 with SSE2, in kernels of 3 and 4 axes, by arithmetic on the sign instead of a
+    /// select: `(r + 30.5) - 30.5`
     /// with the second 30.5 taking the sign of `r + 0.5` (negative exactly where the
     /// integer `r` is, and positive for -0; every step is exact at these magnitudes). In
     /// LTO builds LLVM turned the select into a branch on the coordinates' signs, which
@@ -292,14 +295,18 @@ impl Lane for f32 {
     /// point that way, 44 this way (`compare`'s `mnoise (scalar loop)` row, `--profile
     /// bench-lto`, Xeon). A mask from an arithmetic shift of that sign is matched back into
     /// the select (and the branch: 58 ns); arithmetic on it is not. It costs 2 instructions
-    /// per axis more than a compare and a select, 2 to 9% more per call (`cargo bench
-    /// --bench instructions`). Elsewhere the default compare and select.
+    /// per axis more than a compare and a select (`cargo bench --bench instructions`), and
+    /// a 2D loop, which LLVM vectorizes in every profile, 2% more time (6.13 to 6.25 ns ->
+    /// 6.26 to 6.36), so 1D and 2D keep the select. Elsewhere the default everywhere.
     #[cfg(all(
         any(target_arch = "x86", target_arch = "x86_64"),
         target_feature = "sse2"
     ))]
     #[inline(always)]
-    fn add61_if_negative(self) -> Self {
+    fn add61_if_negative(self, dims: usize) -> Self {
+        if dims < 3 {
+            return self + if self < 0.0 { 61.0 } else { 0.0 };
+        }
         let half = f32::from_bits(30.5f32.to_bits() | ((self + 0.5).to_bits() & SIGN));
         (self + 30.5) - half
     }
@@ -947,16 +954,19 @@ mod tests {
     }
 
     /// The last step of the kernel's `mod 61` on every value it can see (the integers
-    /// `-61..=60` and -0), on the scalar lane (its own form on x86) and the vectors.
+    /// `-61..=60` and -0), on the scalar lane (on x86 its own form in 3D and 4D) and the
+    /// vectors.
     #[test]
     fn add61_if_negative_every_value() {
         let xs = [-0.0f32].into_iter().chain((-61..=60).map(|r| r as f32));
         for x in xs {
             let want = if x < 0.0 { x + 61.0 } else { x + 0.0 };
             let w = want.to_bits();
-            assert_eq!(x.add61_if_negative().to_bits(), w, "f32 {x:?}");
-            let x8 = f32x8::splat(x).add61_if_negative().to_array();
-            let x16 = f32x16::splat(x).add61_if_negative().to_array();
+            for dims in 1..=4 {
+                assert_eq!(x.add61_if_negative(dims).to_bits(), w, "f32 {x:?}, {dims}D");
+            }
+            let x8 = f32x8::splat(x).add61_if_negative(3).to_array();
+            let x16 = f32x16::splat(x).add61_if_negative(3).to_array();
             assert!(
                 x8.iter().chain(&x16).all(|v| v.to_bits() == w),
                 "vector {x:?}"
