@@ -459,11 +459,10 @@ where
 /// The axis terms of `xs` (padded to whole vectors), on lanes, into the per-sample arrays
 /// `f`, `f1`, `s`, the fade's derivative `ds` (`30 f^2 (f - 1)^2`, as the kernel computes
 /// it) and the lattice index plus the seed offset `off`, mod 61, into `i` (an
-/// integer-valued `f32`), for a grid of `dims` axes.
+/// integer-valued `f32`), for a grid of `N` axes.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn axis_terms<L: Lane>(
-    dims: usize,
+fn axis_terms<L: Lane, const N: usize>(
     xs: &[f32],
     off: u32,
     f: &mut [f32],
@@ -475,7 +474,7 @@ fn axis_terms<L: Lane>(
     let lanes = L::LANES;
     let mut v = 0;
     while v < xs.len() {
-        let a = axis(L::load(&xs[v..]), dims);
+        let a = axis(L::load(&xs[v..]), N);
         a.f.store(&mut f[v..]);
         a.f1.store(&mut f1[v..]);
         a.s.store(&mut s[v..]);
@@ -566,8 +565,7 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
         for (c, x) in xs.iter_mut().enumerate().take(cols) {
             *x = coord(0, col0 + c);
         }
-        axis_terms::<L>(
-            N,
+        axis_terms::<L, N>(
             &xs[..padded],
             off[0],
             &mut fx[..],
@@ -594,8 +592,7 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                     *z = coord(N - 1, t0 + j);
                 }
                 let padded = n.div_ceil(lanes) * lanes;
-                axis_terms::<L>(
-                    N,
+                axis_terms::<L, N>(
                     &zc[..padded],
                     off[N - 1],
                     &mut zf[..],
