@@ -287,17 +287,16 @@ impl Lane for f32 {
         if a < b { t } else { f }
     }
     /// On x86 with SSE2, in kernels of 3 and 4 axes, by arithmetic on the sign instead of a
-    /// select: `(r + 30.5) - 30.5`
-    /// with the second 30.5 taking the sign of `r + 0.5` (negative exactly where the
-    /// integer `r` is, and positive for -0; every step is exact at these magnitudes). In
-    /// LTO builds LLVM turned the select into a branch on the coordinates' signs, which
-    /// random points mispredict: a loop of `noise3` over 1M random points took 56 ns per
-    /// point that way, 44 this way (`compare`'s `mnoise (scalar loop)` row, `--profile
-    /// bench-lto`, Xeon). A mask from an arithmetic shift of that sign is matched back into
-    /// the select (and the branch: 58 ns); arithmetic on it is not. It costs 2 instructions
-    /// per axis more than a compare and a select (`cargo bench --bench instructions`), and
-    /// a 2D loop, which LLVM vectorizes in every profile, 2% more time (6.13 to 6.25 ns ->
-    /// 6.26 to 6.36), so 1D and 2D keep the select. Elsewhere the default everywhere.
+    /// select: `(r + 30.5) - 30.5` with the second 30.5 taking the sign of `r + 0.5`
+    /// (negative exactly where the integer `r` is, and positive for -0; every step is exact
+    /// at these magnitudes). In LTO builds LLVM turned the select into a branch on the
+    /// coordinates' signs, which random points mispredict: a loop of `noise3` over 1M random
+    /// points took 56 ns per point that way, 44 this way (`compare`'s `mnoise (scalar loop)`
+    /// row, `--profile bench-lto`, Xeon). A mask from an arithmetic shift of that sign is
+    /// matched back into the select (and the branch: 58 ns); arithmetic on it is not. It
+    /// costs 2 instructions per axis more than a compare and a select (`cargo bench --bench
+    /// instructions`), and a 2D loop, which LLVM vectorizes in every profile, 2% more time
+    /// (6.13 to 6.25 ns -> 6.26 to 6.36), so 1D and 2D keep the select, as other targets do.
     #[cfg(all(
         any(target_arch = "x86", target_arch = "x86_64"),
         target_feature = "sse2"
@@ -305,7 +304,7 @@ impl Lane for f32 {
     #[inline(always)]
     fn add61_if_negative(self, dims: usize) -> Self {
         if dims < 3 {
-            return self + if self < 0.0 { 61.0 } else { 0.0 };
+            return self + Self::select_lt(self, 0.0, 61.0, 0.0);
         }
         let half = f32::from_bits(30.5f32.to_bits() | ((self + 0.5).to_bits() & SIGN));
         (self + 30.5) - half
