@@ -108,8 +108,11 @@ fn grids(c: &mut Criterion) {
                 "per-point noise3_x8 loop",
                 Box::new(move |o| {
                     for (i, chunk) in o.chunks_exact_mut(8).enumerate() {
-                        let l =
-                            |k: usize| f32x8::new(coords3[k][8 * i..8 * i + 8].try_into().unwrap());
+                        let l = |k: usize| {
+                            f32x8::from(
+                                <[f32; 8]>::try_from(&coords3[k][8 * i..8 * i + 8]).unwrap(),
+                            )
+                        };
                         chunk.copy_from_slice(&mnoise::noise3_x8(l(0), l(1), l(2)).to_array());
                     }
                 }),

@@ -250,7 +250,8 @@ fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> u
                 out[i] = n.noise3(x[i], y[i], z[i]);
             }
         } else if case.starts_with("3D x8") {
-            let l = |k: usize, i: usize| f32x8::new(p.c[k][i..i + 8].try_into().unwrap());
+            let l =
+                |k: usize, i: usize| f32x8::from(<[f32; 8]>::try_from(&p.c[k][i..i + 8]).unwrap());
             for i in (0..N).step_by(8) {
                 let v = n.noise3(l(0, i), l(1, i), l(2, i));
                 out[i..i + 8].copy_from_slice(&v.to_array());

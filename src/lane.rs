@@ -542,7 +542,7 @@ macro_rules! impl_lane {
             #[inline(always)]
             fn load(s: &[f32]) -> Self {
                 s.first_chunk::<$n>()
-                    .map_or($f::splat(0.0), |a| $f::new(*a))
+                    .map_or($f::splat(0.0), |a| $f::from(*a))
             }
             #[inline(always)]
             fn store(self, out: &mut [f32]) {
@@ -552,7 +552,7 @@ macro_rules! impl_lane {
             }
             #[inline(always)]
             fn load_bits(s: &[u32]) -> $u {
-                s.first_chunk::<$n>().map_or($u::splat(0), |a| $u::new(*a))
+                s.first_chunk::<$n>().map_or($u::splat(0), |a| $u::from(*a))
             }
             #[inline(always)]
             fn store_bits(b: $u, out: &mut [u32]) {
@@ -573,7 +573,7 @@ macro_rules! impl_lane {
                 let idx: [i32; $n] = self.trunc_int().to_array();
                 // `i as usize` of a negative i would be huge and fail the bounds check;
                 // the kernel only passes indices in range (tested exhaustively).
-                $u::new(idx.map(|i| u32::from(table[i as usize])))
+                $u::from(idx.map(|i| u32::from(table[i as usize])))
             }
         }
     };
@@ -978,12 +978,12 @@ mod tests {
         let xs: [f32; 16] = core::array::from_fn(|k| f32::from_bits(b.wrapping_add(k as u32)));
         let want = xs.map(libm::floorf);
         let x4: [f32; 16] = core::array::from_fn(|k| {
-            Lane::floor(f32x4::new(xs[k / 4 * 4..][..4].try_into().unwrap())).to_array()[k % 4]
+            Lane::floor(f32x4::from(*xs[k / 4 * 4..].first_chunk::<4>().unwrap())).to_array()[k % 4]
         });
         let x8: [f32; 16] = core::array::from_fn(|k| {
-            Lane::floor(f32x8::new(xs[k / 8 * 8..][..8].try_into().unwrap())).to_array()[k % 8]
+            Lane::floor(f32x8::from(*xs[k / 8 * 8..].first_chunk::<8>().unwrap())).to_array()[k % 8]
         });
-        let x16 = Lane::floor(f32x16::new(xs)).to_array();
+        let x16 = Lane::floor(f32x16::from(xs)).to_array();
         for k in 0..16 {
             let x = xs[k];
             let bits = x.to_bits();

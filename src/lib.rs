@@ -25,7 +25,7 @@
 //! ```
 //! use mnoise::wide::f32x8;
 //!
-//! let x = f32x8::new([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]);
+//! let x = f32x8::from([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]);
 //! let y = f32x8::splat(2.5);
 //! let v = mnoise::noise2_x8(x, y).to_array();
 //! for (lane, &xi) in x.to_array().iter().enumerate() {
@@ -39,7 +39,7 @@
 //! ```
 //! use mnoise::wide::f32x4;
 //!
-//! let p = f32x4::new([0.5, 1.5, 2.5, 3.5]);
+//! let p = f32x4::from([0.5, 1.5, 2.5, 3.5]);
 //! let a = mnoise::compute::noise3_x4(p, p, p);
 //! let b = mnoise::table::noise3_x4(p, p, p);
 //! assert_eq!(a.to_array().map(f32::to_bits), b.to_array().map(f32::to_bits));

@@ -32,7 +32,7 @@ impl Lanes for wide::f32x8 {}
 /// let n = ModifiedNoise::new(42);
 /// let v: f32 = n.noise3(1.25, -0.5, 7.75);
 /// // The same method on 8 lanes: each lane has the scalar bits.
-/// let x = f32x8::new([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]);
+/// let x = f32x8::from([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]);
 /// let lanes = n.noise2(x, f32x8::splat(2.5)).to_array();
 /// assert_eq!(lanes[3].to_bits(), n.noise2(0.4f32, 2.5).to_bits());
 /// // Seed 0 is the unseeded noise.

@@ -67,7 +67,7 @@ fn all_paths(seed: u32, dim: usize, pts: &[Point]) -> Vec<(String, Vec<Out>)> {
         for start in (0..pts.len()).step_by(8) {
             let lane = |k: usize, i: usize| pts[(start + i) % pts.len()][k];
             let v8: Vec<f32x8> = (0..dim)
-                .map(|k| f32x8::new(std::array::from_fn(|i| lane(k, i))))
+                .map(|k| f32x8::from(std::array::from_fn(|i| lane(k, i))))
                 .collect();
             let (v, g) = eval_d(&n, dim, &v8);
             let (v, g): ([f32; 8], Vec<[f32; 8]>) =
@@ -75,7 +75,7 @@ fn all_paths(seed: u32, dim: usize, pts: &[Point]) -> Vec<(String, Vec<Out>)> {
             x8.extend((0..8).map(|i| [vec![v[i]], g.iter().map(|c| c[i]).collect()].concat()));
             for half in 0..2 {
                 let v4: Vec<f32x4> = (0..dim)
-                    .map(|k| f32x4::new(std::array::from_fn(|i| lane(k, 4 * half + i))))
+                    .map(|k| f32x4::from(std::array::from_fn(|i| lane(k, 4 * half + i))))
                     .collect();
                 let (v, g) = eval_d(&n, dim, &v4);
                 let (v, g): ([f32; 4], Vec<[f32; 4]>) =

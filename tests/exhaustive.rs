@@ -23,9 +23,9 @@ fn check8(bits: [u32; 8]) -> [f32; 8] {
     let x: [f32; 8] = bits.map(f32::from_bits);
     let r = x.map(mnoise::noise1);
     let t = x.map(table::noise1);
-    let lo = f32x4::new([x[0], x[1], x[2], x[3]]);
-    let hi = f32x4::new([x[4], x[5], x[6], x[7]]);
-    let x8 = f32x8::new(x);
+    let lo = f32x4::from([x[0], x[1], x[2], x[3]]);
+    let hi = f32x4::from([x[4], x[5], x[6], x[7]]);
+    let x8 = f32x8::from(x);
     let c4 = [
         compute::noise1_x4(lo).to_array(),
         compute::noise1_x4(hi).to_array(),

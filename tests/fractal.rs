@@ -67,14 +67,14 @@ fn every_path_gives_the_same_bits() {
             let mut l4 = Vec::new();
             for c in pts.chunks(4) {
                 let v: Vec<f32x4> = (0..dim)
-                    .map(|k| f32x4::new(std::array::from_fn(|i| c[i % c.len()][k])))
+                    .map(|k| f32x4::from(std::array::from_fn(|i| c[i % c.len()][k])))
                     .collect();
                 l4.extend_from_slice(&lanes4(&f, dim, &v).to_array()[..c.len()]);
             }
             let mut l8 = Vec::new();
             for c in pts.chunks(8) {
                 let v: Vec<f32x8> = (0..dim)
-                    .map(|k| f32x8::new(std::array::from_fn(|i| c[i % c.len()][k])))
+                    .map(|k| f32x8::from(std::array::from_fn(|i| c[i % c.len()][k])))
                     .collect();
                 l8.extend_from_slice(&lanes8(&f, dim, &v).to_array()[..c.len()]);
             }

@@ -162,10 +162,10 @@ fn check_paths(f: &Fractal, dim: usize, pts: &[Point]) {
     for (c, chunk) in pts.chunks(8).enumerate() {
         let lane = |k: usize, i: usize| chunk[i % chunk.len()][k];
         let v8: Vec<f32x8> = (0..dim)
-            .map(|k| f32x8::new(std::array::from_fn(|i| lane(k, i))))
+            .map(|k| f32x8::from(std::array::from_fn(|i| lane(k, i))))
             .collect();
         let v4: Vec<f32x4> = (0..dim)
-            .map(|k| f32x4::new(std::array::from_fn(|i| lane(k, i))))
+            .map(|k| f32x4::from(std::array::from_fn(|i| lane(k, i))))
             .collect();
         let a8 = x8(f, dim, &v8).to_array();
         let a4 = x4(f, dim, &v4).to_array();

@@ -40,12 +40,12 @@ fn all_paths(seed: u32, dim: usize, pts: &[Point]) -> Vec<(String, Vec<f32>)> {
         for start in (0..pts.len()).step_by(8) {
             let lane = |k: usize, i: usize| pts[(start + i) % pts.len()][k];
             let v8: Vec<f32x8> = (0..dim)
-                .map(|k| f32x8::new(std::array::from_fn(|i| lane(k, i))))
+                .map(|k| f32x8::from(std::array::from_fn(|i| lane(k, i))))
                 .collect();
             x8.extend(eval(&n, dim, &v8).to_array());
             for half in 0..2 {
                 let v4: Vec<f32x4> = (0..dim)
-                    .map(|k| f32x4::new(std::array::from_fn(|i| lane(k, 4 * half + i))))
+                    .map(|k| f32x4::from(std::array::from_fn(|i| lane(k, 4 * half + i))))
                     .collect();
                 x4.extend(eval(&n, dim, &v4).to_array());
             }

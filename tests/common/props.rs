@@ -46,9 +46,9 @@ macro_rules! dims {
             let scalar = |i: usize| mnoise::$s($(p[i][$k]),+);
             let r: [f32; 8] = std::array::from_fn(scalar);
             let lane4 = |h: usize| -> [f32x4; 4] {
-                std::array::from_fn(|k| f32x4::new(std::array::from_fn(|i| p[4 * h + i][k])))
+                std::array::from_fn(|k| f32x4::from(std::array::from_fn(|i| p[4 * h + i][k])))
             };
-            let lane8: [f32x8; 4] = std::array::from_fn(|k| f32x8::new(std::array::from_fn(|i| p[i][k])));
+            let lane8: [f32x8; 4] = std::array::from_fn(|k| f32x8::from(std::array::from_fn(|i| p[i][k])));
             let mut got: Vec<(&str, [f32; 8])> = Vec::new();
             got.push(("table scalar", std::array::from_fn(|i| table::$s($(p[i][$k]),+))));
             let (a, b) = (lane4(0), lane4(1));
@@ -166,12 +166,12 @@ pub fn check_seeded(dim: usize, seed: u32, p: &[[f32; 4]; 8]) {
     for h in [HashSource::Compute, HashSource::Table] {
         let m = n.with_hash(h);
         let x8: Vec<f32x8> = (0..dim)
-            .map(|k| f32x8::new(std::array::from_fn(|i| p[i][k])))
+            .map(|k| f32x8::from(std::array::from_fn(|i| p[i][k])))
             .collect();
         let v8 = seeded(&m, dim, &x8).to_array();
         for i in 0..8 {
             let x4: Vec<f32x4> = (0..dim)
-                .map(|k| f32x4::new(std::array::from_fn(|j| p[(i + j) % 8][k])))
+                .map(|k| f32x4::from(std::array::from_fn(|j| p[(i + j) % 8][k])))
                 .collect();
             let v4 = seeded(&m, dim, &x4).to_array()[0];
             let v1 = seeded(&m, dim, &p[i][..dim]);
