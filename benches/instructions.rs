@@ -93,7 +93,7 @@ const CASES: &[&str] = &[
 
 macro_rules! lanes {
     ($V:ident, $W:literal, $m:ident, $dim:expr, $p:expr, $out:expr, $n1:ident, $n2:ident, $n3:ident, $n4:ident) => {{
-        let l = |k: usize, i: usize| $V::new($p.c[k][i..i + $W].try_into().unwrap());
+        let l = |k: usize, i: usize| $V::from(<[f32; $W]>::try_from(&$p.c[k][i..i + $W]).unwrap());
         for i in (0..N).step_by($W) {
             let (x, y, z, w) = (l(0, i), l(1, i), l(2, i), l(3, i));
             let v = match $dim {

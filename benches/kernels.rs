@@ -33,7 +33,7 @@ fn scalar(m: u8, dim: usize, p: &Points, out: &mut [f32]) {
 macro_rules! lanes_fn {
     ($name:ident, $V:ident, $W:literal, $n1:ident, $n2:ident, $n3:ident, $n4:ident) => {
         fn $name(m: u8, dim: usize, p: &Points, out: &mut [f32]) {
-            let l = |k: usize, i: usize| $V::new(p.c[k][i..i + $W].try_into().unwrap());
+            let l = |k: usize, i: usize| $V::from(*p.c[k][i..].first_chunk::<$W>().unwrap());
             for i in (0..out.len()).step_by($W) {
                 let (x, y, z, w) = (l(0, i), l(1, i), l(2, i), l(3, i));
                 let v = match (m, dim) {

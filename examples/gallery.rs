@@ -220,8 +220,8 @@ fn throughput() {
             let two = time(&mut || {
                 let mut acc = $V::splat(0.0);
                 for i in (0..N).step_by($W) {
-                    let x = $V::new(xs[i..i + $W].try_into().unwrap());
-                    let y = $V::new(ys[i..i + $W].try_into().unwrap());
+                    let x = $V::from(*xs[i..].first_chunk::<$W>().unwrap());
+                    let y = $V::from(*ys[i..].first_chunk::<$W>().unwrap());
                     acc += m::$f2(x, y);
                 }
                 acc.reduce_add()
@@ -229,9 +229,9 @@ fn throughput() {
             let three = time(&mut || {
                 let mut acc = $V::splat(0.0);
                 for i in (0..N).step_by($W) {
-                    let x = $V::new(xs[i..i + $W].try_into().unwrap());
-                    let y = $V::new(ys[i..i + $W].try_into().unwrap());
-                    let z = $V::new(zs[i..i + $W].try_into().unwrap());
+                    let x = $V::from(*xs[i..].first_chunk::<$W>().unwrap());
+                    let y = $V::from(*ys[i..].first_chunk::<$W>().unwrap());
+                    let z = $V::from(*zs[i..].first_chunk::<$W>().unwrap());
                     acc += m::$f3(x, y, z);
                 }
                 acc.reduce_add()

@@ -157,7 +157,7 @@ macro_rules! lane_path {
             lanes_with::<$W, $V>(
                 dim,
                 pts,
-                <$V>::new,
+                <$V as From<[f32; $W]>>::from,
                 <$V>::to_array,
                 [
                     |v| m::$n1(v[0]),
