@@ -194,8 +194,20 @@ fn corner<L: Lane, S: Strategy, const N: usize, const C: usize>(
         return L::splat(0.0);
     }
     let mut sum = corner_term::<L, S, C>(&ax[0], h, 0);
-    for (k, a) in ax.iter().enumerate().skip(1) {
-        sum = sum + corner_term::<L, S, C>(a, h, k);
+    if N <= 2 {
+        for (k, a) in ax.iter().enumerate().skip(1) {
+            sum = sum + corner_term::<L, S, C>(a, h, k);
+        }
+    } else {
+        // An index loop in 3D and 4D: with one codegen unit (and so with LTO) LLVM left
+        // the iterator loop above rolled in `noise3`, which kept the corner hashes in
+        // memory and a loop of `noise3` over points unvectorized (43 ns per point instead
+        // of 13, `compare`'s scalar-loop row with `--profile bench-lto`). In 1D and 2D the
+        // iterator loop is kept: the index loop cost 1 to 2% in the 2D loop.
+        #[allow(clippy::needless_range_loop)]
+        for k in 1..N {
+            sum = sum + corner_term::<L, S, C>(&ax[k], h, k);
+        }
     }
     sum
 }
