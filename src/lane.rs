@@ -16,6 +16,13 @@ pub(crate) const SIGN: u32 = 0x8000_0000;
 /// The most lanes any `Lane` type has (the size of scratch buffers for one vector).
 pub(crate) const MAX_LANES: usize = 32;
 
+/// [`Lane::add61_if_negative`] by a compare and a select: its default, and the scalar x86
+/// form's in 1D and 2D.
+#[inline(always)]
+fn add61_by_select<L: Lane>(r: L) -> L {
+    r + L::select_lt(r, L::splat(0.0), L::splat(61.0), L::splat(0.0))
+}
+
 /// A vector of `f32` lanes and its `u32` companion: `f32` (1 lane), `f32x4`, `f32x8`,
 /// `f32x16`, the AVX2 dispatch's `F8`, and [`Pair`]s of them (up to [`MAX_LANES`] lanes).
 ///
@@ -93,7 +100,7 @@ pub trait Lane:
     #[inline(always)]
     fn add61_if_negative(self, dims: usize) -> Self {
         let _ = dims;
-        self + Self::select_lt(self, Self::splat(0.0), Self::splat(61.0), Self::splat(0.0))
+        add61_by_select(self)
     }
 
     /// The kernel's value on these lanes ([`kernel::noise`](crate::kernel::noise)): one
@@ -304,7 +311,7 @@ impl Lane for f32 {
     #[inline(always)]
     fn add61_if_negative(self, dims: usize) -> Self {
         if dims < 3 {
-            return self + Self::select_lt(self, 0.0, 61.0, 0.0);
+            return add61_by_select(self);
         }
         let half = f32::from_bits(30.5f32.to_bits() | ((self + 0.5).to_bits() & SIGN));
         (self + 30.5) - half
