@@ -237,7 +237,10 @@ pub(crate) fn auto_source(dim: usize) -> HashSource {
         Dispatch::Avx2 => [C, T, T, C],
         // f32 compute or gathers.
         Dispatch::Avx512 => [T, T, T, T],
-        // The register table or gathers.
+        // The register table or gathers: on AMD's CPUs the register table in every
+        // dimension (Zen 4: 2D 1.13 to 1.54 ns against the gathers' 1.60 to 2.29), elsewhere
+        // gathers in 2D (the Xeon of docs/performance-xeon.md).
+        Dispatch::Avx512Vbmi if gathers_slow() => [C, C, C, C],
         Dispatch::Avx512Vbmi => [C, T, C, C],
     };
     by_dim[dim.clamp(1, 4) - 1]
@@ -245,8 +248,9 @@ pub(crate) fn auto_source(dim: usize) -> HashSource {
 
 dispatch_cfg! {
     avx2: {
-        /// Whether the CPU's AVX2 gathers lose to the 16-bit compute in every dimension
-        /// (measured on AMD Zen 2; README, "Lookup vs compute").
+        /// Whether the CPU's gathers lose to the compute in every dimension: AVX2's to the
+        /// 16-bit compute (AMD Zen 2 and Zen 3), AVX-512's to the VBMI register table (AMD
+        /// Zen 4; README, "Lookup vs compute").
         #[inline]
         fn gathers_slow() -> bool {
             crate::cpu::amd()
