@@ -238,8 +238,8 @@ pub(crate) fn auto_source(dim: usize) -> HashSource {
         // f32 compute or gathers.
         Dispatch::Avx512 => [T, T, T, T],
         // The register table or gathers: on AMD's CPUs the register table in every
-        // dimension (Zen 4: 2D 1.13 to 1.54 ns against the gathers' 1.60 to 2.29), elsewhere
-        // gathers in 2D (the Xeon of docs/performance-xeon.md).
+        // dimension (Zen 4, docs/performance-zen4.md: 2D 1.13 to 1.20 ns against the
+        // gathers' 1.45 to 1.62), elsewhere gathers in 2D (docs/performance-xeon.md).
         Dispatch::Avx512Vbmi if gathers_slow() => [C, C, C, C],
         Dispatch::Avx512Vbmi => [C, T, C, C],
     };
