@@ -21,7 +21,8 @@ use crate::lane::{Batch, Job, Lane, MAX_LANES};
 ///
 /// The batch fills of values that take no source (`fill1..4`, and `ModifiedNoise`'s fills
 /// without [`with_hash`](crate::ModifiedNoise::with_hash)) pick the faster one per path and
-/// dimension (on AVX2, per CPU vendor too: AMD's gathers lose in every dimension).
+/// dimension (on AVX2 and AVX-512 VBMI, per CPU vendor too: AMD's gathers lose to the
+/// compute in every dimension).
 /// [`HashSource::default()`] (the fills with a gradient, the grid fills, and
 /// [`Fractal`](crate::Fractal)'s default) is `Compute` on the dispatched paths and
 /// [`HashSource::DEFAULT`] on the build's lanes: `Compute` on x86 (since the 16-bit hash
