@@ -231,16 +231,15 @@ pub(crate) fn auto_source(dim: usize) -> HashSource {
     };
     let by_dim = match dispatch() {
         Dispatch::Build => BUILD,
-        // i16 compute or gathers of the packed tables: on AMD's CPUs the compute in every
-        // dimension (the gathers are slower there), elsewhere gathers in 2D and 3D.
-        Dispatch::Avx2 if gathers_slow() => [C, C, C, C],
+        // On AMD's CPUs the gathers lose to the compute in every dimension: AVX2's to the
+        // 16-bit compute (Zen 2, Zen 3), the VBMI lanes' to the register table (Zen 4,
+        // docs/performance-zen4.md: 2D 1.13 to 1.20 ns against the gathers' 1.45 to 1.62).
+        Dispatch::Avx2 | Dispatch::Avx512Vbmi if gathers_slow() => [C, C, C, C],
+        // Elsewhere: i16 compute or gathers of the packed tables, gathers in 2D and 3D.
         Dispatch::Avx2 => [C, T, T, C],
         // f32 compute or gathers.
         Dispatch::Avx512 => [T, T, T, T],
-        // The register table or gathers: on AMD's CPUs the register table in every
-        // dimension (Zen 4, docs/performance-zen4.md: 2D 1.13 to 1.20 ns against the
-        // gathers' 1.45 to 1.62), elsewhere gathers in 2D (docs/performance-xeon.md).
-        Dispatch::Avx512Vbmi if gathers_slow() => [C, C, C, C],
+        // The register table or gathers, gathers in 2D (docs/performance-xeon.md).
         Dispatch::Avx512Vbmi => [C, T, C, C],
     };
     by_dim[dim.clamp(1, 4) - 1]
@@ -248,9 +247,8 @@ pub(crate) fn auto_source(dim: usize) -> HashSource {
 
 dispatch_cfg! {
     avx2: {
-        /// Whether the CPU's gathers lose to the compute in every dimension: AVX2's to the
-        /// 16-bit compute (AMD Zen 2 and Zen 3), AVX-512's to the VBMI register table (AMD
-        /// Zen 4; README, "Lookup vs compute").
+        /// Whether the CPU's gathers lose to the compute in every dimension, on the AVX2
+        /// and the AVX-512 VBMI lanes (AMD; README, "Lookup vs compute").
         #[inline]
         fn gathers_slow() -> bool {
             crate::cpu::amd()
