@@ -1,5 +1,5 @@
 //! Property checks shared by the fuzz targets (`fuzz/`, nightly, coverage-guided) and the
-//! stable property test (`tests/props.rs`, a fixed pseudo-random stream): every path gives
+//! stable property test (`tests/suite/props.rs`, a fixed pseudo-random stream): every path gives
 //! the reference's bits (NaN == NaN), lower dimensions are slices, the bound holds, and the
 //! fills equal per-point evaluation at random lengths and tile splits.
 #![allow(dead_code)]

@@ -1,7 +1,7 @@
 //! The fuzz targets' checks on stable Rust: a fixed pseudo-random stream of bit patterns
 //! (every kind of f32: NaN, infinities, subnormals, huge values) and of ordinary values.
 
-mod common;
+use crate::common;
 
 use common::{Rng, fill_bytes, props};
 

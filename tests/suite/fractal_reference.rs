@@ -5,7 +5,7 @@
 //! dyadic and non-dyadic lacunarities, positive, negative and non-dyadic gains, seeds, on
 //! every path: scalar, 4 and 8 lanes, batch, grid, and the derivative paths.
 
-mod common;
+use crate::common;
 use common::fractal::{eval_d, lanes4 as x4, lanes8 as x8, scalar as value};
 use common::*;
 use mnoise::wide::{f32x4, f32x8};

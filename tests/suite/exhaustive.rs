@@ -1,6 +1,6 @@
 //! Exhaustive sweeps, ignored by default (minutes in release; far longer in debug). CI
 //! runs them optimised, with everything else: `cargo test --release -- --include-ignored`
-//! (this file alone: `cargo test --release --test exhaustive -- --ignored`; the floor sweep
+//! (these alone: `cargo test --release --test suite exhaustive:: -- --ignored`; the floor sweep
 //! of every lane width is a unit test in `src/lane.rs`).
 //!
 //! - `noise1` on all 2^32 f32 bit patterns: the scalar reference against the table scalar
@@ -13,7 +13,7 @@
 //!   sub-cell point, all paths against the scalar reference, and 2D/3D against the
 //!   independent reference of `tests/common`.
 
-mod common;
+use crate::common;
 use common::{reference, same_bits};
 use mnoise::wide::{f32x4, f32x8};
 use mnoise::{HashSource, ModifiedNoise, compute, table};

@@ -2,7 +2,7 @@
 //! Batch and grid fills: every value equals the scalar reference bit for bit, tails and
 //! tiles included; mismatched lengths are refused.
 
-mod common;
+use crate::common;
 use common::*;
 use mnoise::{Grid, HashSource};
 

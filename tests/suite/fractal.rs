@@ -3,7 +3,7 @@
 //! and within their stated ranges (`tests/fractal_reference.rs` checks them against an
 //! independent reference).
 
-mod common;
+use crate::common;
 use common::fractal::{lanes4, lanes8, scalar};
 use common::*;
 use mnoise::wide::{f32x4, f32x8};

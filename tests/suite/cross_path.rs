@@ -2,7 +2,7 @@
 //! reference written from SPEC.md, on edge values, a fixed-seed random stream and every 2D
 //! lattice cell of one period.
 
-mod common;
+use crate::common;
 use common::*;
 
 fn check_against_reference(dim: usize, pts: &[Point], what: &str) {

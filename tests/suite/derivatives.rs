@@ -4,7 +4,7 @@
 //! slices, the corner gradient at lattice points, and agreement with central differences
 //! of a binary64 evaluation.
 
-mod common;
+use crate::common;
 use common::props::seeded_d as eval_d;
 use common::*;
 use mnoise::wide::{f32x4, f32x8};

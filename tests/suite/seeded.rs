@@ -3,7 +3,7 @@
 //! tests' own straight-from-the-spec reference, the lattice-translation identity, seed 0
 //! as the unseeded noise, and seeded grids, tiles and fractals.
 
-mod common;
+use crate::common;
 use common::*;
 use mnoise::wide::{f32x4, f32x8};
 use mnoise::{Fractal, Grid, HashSource, Lanes, ModifiedNoise};

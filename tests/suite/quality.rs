@@ -1,7 +1,7 @@
 //! What the paper claims of the noise's quality, measured, with Perlin's improved noise
 //! as the yardstick: most of the energy in one octave (power spectra of long 1D and 2D
 //! runs), the value histogram and range. Run with `--nocapture` to see the numbers:
-//! `cargo test --release --test quality -- --nocapture`.
+//! `cargo test --release --test suite quality:: -- --nocapture`.
 
 use mnoise::perlin::improved;
 

@@ -1,7 +1,7 @@
 //! The conformance vectors in `tests/data/noise{1..4}.txt`, made from the contract
 //! (`docs/SPEC.md`) by an independent implementation, on every path of the crate.
 
-mod common;
+use crate::common;
 use common::*;
 
 fn check(dim: usize) {

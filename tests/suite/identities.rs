@@ -1,7 +1,7 @@
 //! The equalities of SPEC.md section 4, on every path: slices, period 61, zeros at lattice
 //! points, the bound, and the paper's factorization of 3D noise into 2D terms.
 
-mod common;
+use crate::common;
 use common::*;
 
 /// Slices hold as values (`-0 == +0`); NaN where the lower dimension is NaN.
