@@ -9,7 +9,8 @@ mod common;
 use common::{Points, assert_bits, checksum};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use mnoise::wide::f32x8;
-use mnoise::{Grid, HashSource};
+use mnoise::{Grid, HashSource, ModifiedNoise};
+use std::cell::RefCell;
 use std::hint::black_box;
 
 /// A named way to fill the buffer.
@@ -127,6 +128,8 @@ fn batches(c: &mut Criterion) {
     let [x, y, z, _] = p.c;
     let (x1, y1, z1) = (x.clone(), y.clone(), z.clone());
     let (x2, y2, z2) = (x.clone(), y.clone(), z.clone());
+    let (x3, y3, z3) = (x.clone(), y.clone(), z.clone());
+    let grads = RefCell::new([(); 3].map(|_| vec![0.0f32; x.len()]));
     run(
         c,
         "batch 3D 1M scattered",
@@ -145,6 +148,17 @@ fn batches(c: &mut Criterion) {
                         HashSource::Table
                     };
                     mnoise::fill3_with(other, &x1, &y1, &z1, o).unwrap()
+                }),
+            ),
+            (
+                // The value is checked here, the gradient in the tests.
+                "fill3_d (value and gradient)",
+                Box::new(move |o| {
+                    let mut g = grads.borrow_mut();
+                    let [gx, gy, gz] = &mut *g;
+                    ModifiedNoise::default()
+                        .fill3_d(&x3, &y3, &z3, o, [gx, gy, gz])
+                        .unwrap()
                 }),
             ),
             (
