@@ -209,6 +209,49 @@ impl HashLanes<f32> for IntHash {
     }
 }
 
+/// The hash in a `u16`, for the scalar lane on x86: the index taken from the bits of
+/// `i + 2^23` (an addition and a mask, where `i as u32` saturates, which SSE2 cannot do in a
+/// vector) and `v*v mod 61` in 16 bits by [`MOD61_MUL`] (a multiply, a multiply-high, a
+/// shift, a multiply and a subtraction). LLVM vectorizes loops around the scalar functions
+/// (and a call's corner chains) into `pmullw` / `pmulhuw` on eight 16-bit lanes, with about
+/// half the latency of the float hash's seven dependent operations per step: the chains are
+/// what bounds such a loop, whose iterations are too long for the out-of-order window to
+/// overlap (`compare`'s `mnoise (scalar loop)` rows, README "The project's speed targets").
+///
+/// No step can overflow for any bits, not only the kernel's indices: the mask keeps `i <=
+/// 63`, the quotient by [`MOD61_MUL`] is exact for every `u16` (the unit test
+/// `mod61_by_multiply_high`), so `h <= 60`, `v <= 124` and `v*v <= 15376`.
+#[cfg_attr(
+    not(any(target_arch = "x86", target_arch = "x86_64", test)),
+    allow(dead_code)
+)]
+#[derive(Clone, Copy)]
+pub struct Int16Hash(u16);
+
+impl HashLanes<f32> for Int16Hash {
+    #[inline(always)]
+    fn index(i: f32) -> Self {
+        // `i` is an integer in `0..=60` (`kernel::axis`), held in the low mantissa bits of
+        // `2^23 + i`, exactly.
+        Int16Hash(((i + TWO23).to_bits() & 0x3F) as u16)
+    }
+    #[inline(always)]
+    fn zero() -> Self {
+        Int16Hash(0)
+    }
+    #[inline(always)]
+    fn step(i: Self, o: u32, h: Self) -> Self {
+        let v = i.0 + o as u16 + h.0;
+        let vv = v * v;
+        let q = ((u32::from(vv) * u32::from(MOD61_MUL)) >> (16 + MOD61_SHIFT)) as u16;
+        Int16Hash(vv - q * 61)
+    }
+    #[inline(always)]
+    fn bits(self) -> u32 {
+        u32::from(self.0)
+    }
+}
+
 impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
     #[inline(always)]
     fn index(i: Pair<L>) -> Self {
@@ -232,14 +275,19 @@ impl Lane for f32 {
     type Bits = u32;
     /// The integer hash on 32-bit Arm (Cortex-M and the like), where the compiler keeps
     /// scalar code scalar: `examples/firmware/tools/count.py` counts 7 to 12% fewer
-    /// instructions per call on a Cortex-M4F and the functions take 15% less flash. The
-    /// float hash elsewhere: on x86-64 LLVM vectorizes the float chains of the four corners
-    /// (and loops around the scalar functions), which it does not do for the integer ones
-    /// (a `noise2` loop took 13.0 ns per point with the integer hash, 8.4 with the float one,
-    /// `compare`'s `mnoise (scalar loop)` row).
+    /// instructions per call on a Cortex-M4F and the functions take 15% less flash. On x86
+    /// the 16-bit one ([`Int16Hash`]), which LLVM vectorizes in loops around the scalar
+    /// functions (it did not vectorize `IntHash`, whose `i as u32` saturates: a `noise2`
+    /// loop took 13.0 ns per point with it, 8.4 with the float hash, Xeon); against the
+    /// float hash, `compare`'s `mnoise (scalar loop)` rows on a Zen 4 (default build, both
+    /// builds' binaries alternated twice): `noise2` 7.39 to 7.54 -> 6.48 to 6.64 ns,
+    /// `noise3` 13.0 to 13.1 -> 10.5 to 10.7, `noise4` 22.8 to 23.2 -> 18.4 to 18.6. The
+    /// float hash elsewhere (aarch64, wasm32: not measured with the integer ones).
     #[cfg(target_arch = "arm")]
     type Hash = IntHash;
-    #[cfg(not(target_arch = "arm"))]
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    type Hash = Int16Hash;
+    #[cfg(not(any(target_arch = "arm", target_arch = "x86", target_arch = "x86_64")))]
     type Hash = FloatHash<f32>;
     type PairHash = Pair<Self::Hash>;
 
@@ -383,7 +431,8 @@ impl Lane for f32 {
 /// test `mod61_by_multiply_high` checks every `x` as well). The 16-bit hashes (`U16Hash`
 /// here, the AVX2 lanes' `W16`) take `v*v mod 61` as a multiply-high by it, a shift, a
 /// multiply and a subtraction.
-// (Unused on targets with neither: the scalar lanes of thumbv7em and wasm without simd128.)
+// (Unused on targets with neither: the scalar lanes of thumbv7em and wasm without simd128;
+// x86's scalar lane uses it too, `Int16Hash`.)
 #[allow(dead_code)]
 pub(crate) const MOD61_MUL: u16 = 17_190;
 /// See [`MOD61_MUL`].
@@ -938,11 +987,11 @@ mod tests {
         }
     }
 
-    /// The reduction of the 16-bit hashes is exact for every `v*v` they can see (every
-    /// value up to 121^2, not only the squares).
+    /// The reduction of the 16-bit hashes is exact for every `u16` (so for every `v*v` they
+    /// can see, up to 121^2, and more: [`Int16Hash`] relies on it for any bits).
     #[test]
     fn mod61_by_multiply_high() {
-        for x in 0..=121u32 * 121 {
+        for x in 0..=u32::from(u16::MAX) {
             assert_eq!(
                 (x * u32::from(MOD61_MUL)) >> (16 + MOD61_SHIFT),
                 x / 61,
@@ -951,12 +1000,34 @@ mod tests {
         }
     }
 
-    /// The integer hash (the scalar lane's on 32-bit Arm) on every argument, on any host.
+    /// The integer hashes (the scalar lane's on 32-bit Arm and on x86) on every argument,
+    /// on any host.
     #[test]
     fn int_hash_every_argument() {
         let mut got = std::vec::Vec::new();
         let lanes = hash_check::run_hash::<f32, IntHash>(&mut got);
         hash_check::check("IntHash", lanes, &got);
+        let mut got = std::vec::Vec::new();
+        let lanes = hash_check::run_hash::<f32, Int16Hash>(&mut got);
+        hash_check::check("Int16Hash", lanes, &got);
+    }
+
+    /// [`Int16Hash`] cannot overflow whatever bits its index is given (every `f32` lane
+    /// value a broken invariant could pass): in a debug build of the tests, whose
+    /// arithmetic is checked for overflow, and by the hash staying in `0..=60`.
+    #[test]
+    fn int16_hash_any_index() {
+        for bits in (0..=u32::MAX)
+            .step_by(4099)
+            .chain([0x7FC0_0000, 0xFF80_0000, 0x7F80_0000])
+        {
+            let i = Int16Hash::index(f32::from_bits(bits));
+            let mut h = Int16Hash::zero();
+            for o in [0, 1, 1, 0] {
+                h = Int16Hash::step(i, o, h);
+                assert!(h.bits() <= 60, "{bits:#x}");
+            }
+        }
     }
 
     /// The last step of the kernel's `mod 61` on every value it can see (the integers
