@@ -73,6 +73,15 @@ impl<L: Lane> Axis<L> {
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 pub(crate) fn axis<L: Lane>(c: L, dims: usize) -> Axis<L> {
+    axis_r(c, dims).0
+}
+
+/// [`axis`], and its index before the Euclidean fix-up: an integer in `-61..=60`, congruent
+/// to [`Axis::i`] mod 61 (for hash domains that take it, [`HashLanes::SIGNED_INDEX`]; the
+/// compiler drops whichever of the two is unused).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+pub(crate) fn axis_r<L: Lane>(c: L, dims: usize) -> (Axis<L>, L) {
     let fl = c.floor();
     let f = c - fl;
     let f1 = f - L::splat(1.0);
@@ -85,7 +94,7 @@ pub(crate) fn axis<L: Lane>(c: L, dims: usize) -> Axis<L> {
     let q = (l * L::splat(INV61)).round_small();
     let r = l - q * L::splat(61.0);
     let i = r.add61_if_negative(dims);
-    Axis { f, f1, s, i }
+    (Axis { f, f1, s, i }, r)
 }
 
 /// `v mod 61` for integer-valued lanes `0 <= v <= 121`.
@@ -105,8 +114,17 @@ pub trait Strategy {
     const BASE: [u32; MAX_CORNERS];
 
     /// The hashes of the `2^N` corners of the cell with lattice indices `i` (each in
-    /// `0..=60`). Corner `c` has offset `(c >> k) & 1` on axis `k`.
+    /// `0..=60`; in `-61..=60` where [`signed_index`](Self::signed_index)). Corner `c` has
+    /// offset `(c >> k) & 1` on axis `k`.
     fn corners<L: Lane, const N: usize>(i: &[L; N]) -> [L::Bits; MAX_CORNERS];
+
+    /// Whether [`corners`](Self::corners) takes the indices before the Euclidean fix-up
+    /// (in `-61..=60`, [`axis_r`]) instead of [`Axis::i`]: where the hash domain's steps
+    /// depend on the index mod 61 only ([`HashLanes::SIGNED_INDEX`]).
+    #[inline(always)]
+    fn signed_index<L: Lane>() -> bool {
+        false
+    }
 }
 
 /// The hash evaluated in the lanes: no memory reads.
@@ -114,6 +132,11 @@ pub(crate) enum Compute {}
 
 impl Strategy for Compute {
     const BASE: [u32; MAX_CORNERS] = [0; MAX_CORNERS];
+
+    #[inline(always)]
+    fn signed_index<L: Lane>() -> bool {
+        <L::Hash as HashLanes<L>>::SIGNED_INDEX
+    }
 
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
@@ -262,9 +285,11 @@ fn cell<L: Lane, S: Strategy, const N: usize>(
     let mut ax = [Axis::zero(); N];
     let mut idx = [L::splat(0.0); N];
     for k in 0..N {
-        ax[k] = axis(p[k], N);
-        idx[k] = ax[k].i;
+        let (a, r) = axis_r(p[k], N);
+        ax[k] = a;
+        idx[k] = if S::signed_index::<L>() { r } else { a.i };
     }
+    // A seed's shift keeps a signed index signed: `r + o` in `-61..=120`, less 61 from 61.
     if let Some(off) = off {
         for k in 0..N {
             idx[k] = shift(idx[k], off[k]);

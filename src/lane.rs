@@ -122,7 +122,12 @@ pub trait Lane:
 /// Every implementation is exact for the arguments the kernel gives it (`i + o + h <= 121`)
 /// and so gives the SPEC's bits; each is tested on all 122 arguments.
 pub trait HashLanes<L: Lane>: Copy {
-    /// The lattice index `i` (an integer in `0..=60` held in the `f32` lanes).
+    /// Whether [`index`](Self::index) also takes the kernel's index before its Euclidean
+    /// fix-up, an integer in `-61..=60` congruent to the index mod 61: a domain whose steps
+    /// square their argument exactly (`(v + 61)^2 = v^2 mod 61`) may, and saves the fix-up.
+    const SIGNED_INDEX: bool = false;
+    /// The lattice index `i` (an integer in `0..=60` held in the `f32` lanes; in `-61..=60`
+    /// where [`SIGNED_INDEX`](Self::SIGNED_INDEX)).
     fn index(i: L) -> Self;
     /// The start of a chain (a hash of 0).
     fn zero() -> Self;
@@ -218,9 +223,12 @@ impl HashLanes<f32> for IntHash {
 /// what bounds such a loop, whose iterations are too long for the out-of-order window to
 /// overlap (`compare`'s `mnoise (scalar loop)` rows, README "The project's speed targets").
 ///
-/// No step can overflow for any bits, not only the kernel's indices: the mask keeps `i <=
-/// 63`, the quotient by [`MOD61_MUL`] is exact for every `u16` (the unit test
-/// `mod61_by_multiply_high`), so `h <= 60`, `v <= 124` and `v*v <= 15376`.
+/// It takes the kernel's index before the sign fix-up ([`HashLanes::SIGNED_INDEX`]): `i` in
+/// `-61..=60` as a 16-bit two's complement (the low bits of `i + 1.5 * 2^23`), so `v = i +
+/// o + h` lies in `-61..=121` and `v*v` modulo 2^16 is `v^2 <= 14641`, exactly, in wrapping
+/// 16-bit arithmetic; the quotient by [`MOD61_MUL`] is exact for every `u16` (the unit test
+/// `mod61_by_multiply_high`), so every step gives `h <= 60` whatever bits it is given,
+/// and none can panic.
 #[cfg_attr(
     not(any(target_arch = "x86", target_arch = "x86_64", test)),
     allow(dead_code)
@@ -229,11 +237,14 @@ impl HashLanes<f32> for IntHash {
 pub struct Int16Hash(u16);
 
 impl HashLanes<f32> for Int16Hash {
+    const SIGNED_INDEX: bool = true;
+
     #[inline(always)]
     fn index(i: f32) -> Self {
-        // `i` is an integer in `0..=60` (`kernel::axis`), held in the low mantissa bits of
-        // `2^23 + i`, exactly.
-        Int16Hash(((i + TWO23).to_bits() & 0x3F) as u16)
+        // `i` is an integer in `-61..=60` (`kernel::axis`): `1.5 * 2^23 + i` is exact (the
+        // spacing is 1 there) and its bits are those of `1.5 * 2^23` plus `i`, so their low
+        // 16 bits are `i` in two's complement.
+        Int16Hash((i + ROUND).to_bits() as u16)
     }
     #[inline(always)]
     fn zero() -> Self {
@@ -241,8 +252,8 @@ impl HashLanes<f32> for Int16Hash {
     }
     #[inline(always)]
     fn step(i: Self, o: u32, h: Self) -> Self {
-        let v = i.0 + o as u16 + h.0;
-        let vv = v * v;
+        let v = i.0.wrapping_add(o as u16).wrapping_add(h.0);
+        let vv = v.wrapping_mul(v);
         let q = ((u32::from(vv) * u32::from(MOD61_MUL)) >> (16 + MOD61_SHIFT)) as u16;
         Int16Hash(vv - q * 61)
     }
@@ -281,8 +292,10 @@ impl Lane for f32 {
     /// loop took 13.0 ns per point with it, 8.4 with the float hash, Xeon); against the
     /// float hash, `compare`'s `mnoise (scalar loop)` rows on a Zen 4 (default build, both
     /// builds' binaries alternated twice): `noise2` 7.39 to 7.54 -> 6.48 to 6.64 ns,
-    /// `noise3` 13.0 to 13.1 -> 10.5 to 10.7, `noise4` 22.8 to 23.2 -> 18.4 to 18.6. The
-    /// float hash elsewhere (aarch64, wasm32: not measured with the integer ones).
+    /// `noise3` 13.0 to 13.1 -> 10.5 to 10.7, `noise4` 22.8 to 23.2 -> 18.4 to 18.6; taking
+    /// the index before its sign fix-up (`SIGNED_INDEX`), then `noise2` 6.50 to 6.62 ->
+    /// 5.98 to 6.11. The float hash elsewhere (aarch64, wasm32: not measured with the
+    /// integer ones).
     #[cfg(target_arch = "arm")]
     type Hash = IntHash;
     #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
@@ -1010,6 +1023,23 @@ mod tests {
         let mut got = std::vec::Vec::new();
         let lanes = hash_check::run_hash::<f32, Int16Hash>(&mut got);
         hash_check::check("Int16Hash", lanes, &got);
+    }
+
+    /// [`Int16Hash`] on the signed indices the kernel gives it (`-61..=60`, before the
+    /// Euclidean fix-up): every step equals the reference hash of the index mod 61.
+    #[test]
+    fn int16_hash_signed_index() {
+        for r in -61..=60i32 {
+            let i = Int16Hash::index(r as f32);
+            for o in 0..=1u32 {
+                for h in [None].into_iter().chain((0..=60u32).map(Some)) {
+                    let hx = h.map_or(Int16Hash::zero(), |h| Int16Hash::index(h as f32));
+                    let want = crate::hash::perm(r.rem_euclid(61) as u32 + o + h.unwrap_or(0));
+                    let got = Int16Hash::step(i, o, hx).bits();
+                    assert_eq!(got, want, "r {r}, o {o}, h {h:?}");
+                }
+            }
+        }
     }
 
     /// [`Int16Hash`] cannot overflow whatever bits its index is given (every `f32` lane
