@@ -119,8 +119,9 @@ pub trait Lane:
 /// whatever domain `L` computes it best: the kernel's corner chains are written against
 /// this trait, so the hash domain is a choice of the lane type, not of the kernel.
 ///
-/// Every implementation is exact for the arguments the kernel gives it (`i + o + h <= 121`)
-/// and so gives the SPEC's bits; each is tested on all 122 arguments.
+/// Every implementation is exact for the arguments the kernel gives it (`0 <= i + o + h <=
+/// 121`, or from -61 where [`HashLanes::SIGNED_INDEX`]) and so gives the SPEC's bits; each
+/// is tested on all of them.
 pub trait HashLanes<L: Lane>: Copy {
     /// Whether [`index`](Self::index) also takes the kernel's index before its Euclidean
     /// fix-up, an integer in `-61..=60` congruent to the index mod 61: a domain whose steps
@@ -214,8 +215,8 @@ impl HashLanes<f32> for IntHash {
     }
 }
 
-/// The hash in a `u16`, for the scalar lane on x86: the index taken from the bits of
-/// `i + 2^23` (an addition and a mask, where `i as u32` saturates, which SSE2 cannot do in a
+/// The hash in a `u16`, for the scalar lane on x86: the index taken from the low bits of
+/// `i + 1.5 * 2^23` (one addition, where `i as u32` saturates, which SSE2 cannot do in a
 /// vector) and `v*v mod 61` in 16 bits by [`MOD61_MUL`] (a multiply, a multiply-high, a
 /// shift, a multiply and a subtraction). LLVM vectorizes loops around the scalar functions
 /// (and a call's corner chains) into `pmullw` / `pmulhuw` on eight 16-bit lanes, with about
