@@ -97,7 +97,8 @@ pub(crate) fn axis_r<L: Lane>(c: L, dims: usize) -> (Axis<L>, L) {
     (Axis { f, f1, s, i }, r)
 }
 
-/// `v mod 61` for integer-valued lanes `0 <= v <= 121`.
+/// `v mod 61` for integer-valued lanes `0 <= v <= 121`; for `-61 <= v < 0`, `v` itself
+/// (congruent, as a signed index needs: [`shift`]).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn wrap61<L: Lane>(v: L) -> L {
@@ -255,7 +256,8 @@ fn lerp<L: Lane>(t: L, a: L, b: L) -> L {
 }
 
 /// The lattice index `i` shifted by a seed's offset `o` (`0..61`): `(i + o) mod 61`
-/// (docs/SPEC.md section 6).
+/// (docs/SPEC.md section 6). A signed index ([`Strategy::signed_index`], `-61..=60`) stays
+/// one, congruent to that: `i + o` lies in `-61..=120`, and 61 comes off from 61 up.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn shift<L: Lane>(i: L, o: u32) -> L {
@@ -289,7 +291,6 @@ fn cell<L: Lane, S: Strategy, const N: usize>(
         ax[k] = a;
         idx[k] = if S::signed_index::<L>() { r } else { a.i };
     }
-    // A seed's shift keeps a signed index signed: `r + o` in `-61..=120`, less 61 from 61.
     if let Some(off) = off {
         for k in 0..N {
             idx[k] = shift(idx[k], off[k]);
