@@ -1086,12 +1086,13 @@ mod tests {
     fn check16(b: u32) {
         let xs: [f32; 16] = core::array::from_fn(|k| f32::from_bits(b.wrapping_add(k as u32)));
         let want = xs.map(libm::floorf);
-        let x4: [f32; 16] = core::array::from_fn(|k| {
-            Lane::floor(f32x4::from(*xs[k / 4 * 4..].first_chunk::<4>().unwrap())).to_array()[k % 4]
-        });
-        let x8: [f32; 16] = core::array::from_fn(|k| {
-            Lane::floor(f32x8::from(*xs[k / 8 * 8..].first_chunk::<8>().unwrap())).to_array()[k % 8]
-        });
+        let (mut x4, mut x8) = ([0f32; 16], [0f32; 16]);
+        for (o, c) in x4.chunks_exact_mut(4).zip(xs.chunks_exact(4)) {
+            o.copy_from_slice(&Lane::floor(f32x4::from(*c.first_chunk::<4>().unwrap())).to_array());
+        }
+        for (o, c) in x8.chunks_exact_mut(8).zip(xs.chunks_exact(8)) {
+            o.copy_from_slice(&Lane::floor(f32x8::from(*c.first_chunk::<8>().unwrap())).to_array());
+        }
         let x16 = Lane::floor(f32x16::from(xs)).to_array();
         for k in 0..16 {
             let x = xs[k];
@@ -1149,13 +1150,19 @@ mod tests {
     #[test]
     #[ignore = "exhaustive: run with --release --ignored"]
     fn floor_matches_libm_exhaustive() {
-        let mut b = 0u32;
-        loop {
-            check16(b);
-            match b.checked_add(16) {
-                Some(n) => b = n,
-                None => break,
+        // One share of the 2^28 blocks of 16 per core (no other test of this binary is slow).
+        let threads = std::thread::available_parallelism()
+            .map_or(2, |n| n.get())
+            .min(8) as u64;
+        let blocks = 1u64 << 28;
+        std::thread::scope(|s| {
+            for t in 0..threads {
+                s.spawn(move || {
+                    for block in blocks * t / threads..blocks * (t + 1) / threads {
+                        check16((block * 16) as u32);
+                    }
+                });
             }
-        }
+        });
     }
 }

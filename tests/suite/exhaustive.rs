@@ -1,7 +1,7 @@
 //! Exhaustive sweeps, ignored by default (minutes in release; far longer in debug). CI
-//! runs them optimised, with everything else: `cargo test --release -- --include-ignored`
-//! (these alone: `cargo test --release --test suite exhaustive:: -- --ignored`; the floor sweep
-//! of every lane width is a unit test in `src/lane.rs`).
+//! runs them optimised, on the binaries of its host release build (`cargo test --release --
+//! --ignored`; these alone: `cargo test --release --test suite exhaustive:: -- --ignored`;
+//! the floor sweep of every lane width is a unit test in `src/lane.rs`).
 //!
 //! - `noise1` on all 2^32 f32 bit patterns: the scalar reference against the table scalar
 //!   path and the 4- and 8-lane kernels of both strategies, bit for bit (NaN == NaN);
@@ -18,66 +18,97 @@ use common::{reference, same_bits};
 use mnoise::wide::{f32x4, f32x8};
 use mnoise::{HashSource, ModifiedNoise, compute, table};
 
-/// Checks the kernels on the 8 inputs with bit patterns `bits` and returns the reference.
-fn check8(bits: [u32; 8]) -> [f32; 8] {
-    let x: [f32; 8] = bits.map(f32::from_bits);
-    let r = x.map(mnoise::noise1);
-    let t = x.map(table::noise1);
-    let lo = f32x4::from([x[0], x[1], x[2], x[3]]);
-    let hi = f32x4::from([x[4], x[5], x[6], x[7]]);
-    let x8 = f32x8::from(x);
-    let c4 = [
-        compute::noise1_x4(lo).to_array(),
-        compute::noise1_x4(hi).to_array(),
-    ]
-    .concat();
-    let t4 = [
-        table::noise1_x4(lo).to_array(),
-        table::noise1_x4(hi).to_array(),
-    ]
-    .concat();
-    let c8 = compute::noise1_x8(x8).to_array();
-    let t8 = table::noise1_x8(x8).to_array();
-    // The derivative: the scalar `noise1_d` against the table kernel on 8 lanes, and its
-    // value against `noise1`.
-    let (dv8, dg8) = ModifiedNoise::default()
-        .with_hash(HashSource::Table)
-        .noise1_d(x8);
-    let (dv8, dg8) = (dv8.to_array(), dg8[0].to_array());
-    for i in 0..8 {
-        let (v, [g]) = mnoise::noise1_d(x[i]);
-        assert!(
-            same_bits(v, r[i]) && same_bits(dv8[i], v) && same_bits(dg8[i], g),
-            "noise1_d({:e} = {:08x}) = ({v:e}, {g:e}), x8 table ({:e}, {:e}), noise1 {:e}",
+/// Panics at the first input where `got` and `want` differ in bits (NaN == NaN).
+fn check_block(name: &str, x: &[f32], got: &[f32], want: &[f32]) {
+    if let Some(i) = (0..x.len()).find(|&i| !same_bits(got[i], want[i])) {
+        panic!(
+            "{name} at {:e} = {:08x}: {:e}, reference {:e}",
             x[i],
-            bits[i],
-            dv8[i],
-            dg8[i],
-            r[i]
+            x[i].to_bits(),
+            got[i],
+            want[i]
         );
     }
-    for i in 0..8 {
-        for (name, v) in [
-            ("table", t[i]),
-            ("compute x4", c4[i]),
-            ("table x4", t4[i]),
-            ("compute x8", c8[i]),
-            ("table x8", t8[i]),
-        ] {
-            assert!(
-                same_bits(v, r[i]),
-                "{name} noise1({:e} = {:08x}) = {v:e}, reference {:e}",
-                x[i],
-                bits[i],
-                r[i]
-            );
-        }
-    }
-    r
 }
 
-/// Inputs per block of the sweep: the fills run on whole blocks.
+/// Inputs per block of the sweep: every path runs on a whole block, one path after another
+/// (not 8 inputs through every path: 153 s instead of 179 for this test on a 2-vCPU Zen 4).
 const BLOCK: usize = 4096;
+
+/// Every path of `noise1` on the block `x`, against the scalar reference.
+fn check_noise1_block(
+    x: &[f32; BLOCK],
+    r: &mut [f32; BLOCK],
+    g: &mut [f32; BLOCK],
+    out: &mut [f32; BLOCK],
+) {
+    for i in 0..BLOCK {
+        r[i] = mnoise::noise1(x[i]);
+    }
+    for i in 0..BLOCK {
+        out[i] = table::noise1(x[i]);
+    }
+    check_block("table noise1", x, out, r);
+    // The derivative: the scalar `noise1_d`'s value against `noise1`; its derivative and
+    // value against the table kernel on 8 lanes (below).
+    for i in 0..BLOCK {
+        let (v, [d]) = mnoise::noise1_d(x[i]);
+        out[i] = v;
+        g[i] = d;
+    }
+    check_block("noise1_d value", x, out, r);
+    for (name, f) in [
+        ("compute x4", compute::noise1_x4 as fn(f32x4) -> f32x4),
+        ("table x4", table::noise1_x4),
+    ] {
+        for (o, c) in out.chunks_exact_mut(4).zip(x.chunks_exact(4)) {
+            o.copy_from_slice(&f(f32x4::from(*c.first_chunk::<4>().unwrap())).to_array());
+        }
+        check_block(name, x, out, r);
+    }
+    for (name, f) in [
+        ("compute x8", compute::noise1_x8 as fn(f32x8) -> f32x8),
+        ("table x8", table::noise1_x8),
+    ] {
+        for (o, c) in out.chunks_exact_mut(8).zip(x.chunks_exact(8)) {
+            o.copy_from_slice(&f(f32x8::from(*c.first_chunk::<8>().unwrap())).to_array());
+        }
+        check_block(name, x, out, r);
+    }
+    let table_d = ModifiedNoise::default().with_hash(HashSource::Table);
+    let mut d8 = [0f32; BLOCK];
+    for ((o, d), c) in out
+        .chunks_exact_mut(8)
+        .zip(d8.chunks_exact_mut(8))
+        .zip(x.chunks_exact(8))
+    {
+        let (v, [dv]) = table_d.noise1_d(f32x8::from(*c.first_chunk::<8>().unwrap()));
+        o.copy_from_slice(&v.to_array());
+        d.copy_from_slice(&dv.to_array());
+    }
+    check_block("table x8 noise1_d value", x, out, r);
+    check_block(
+        "table x8 noise1_d derivative (against the scalar noise1_d's)",
+        x,
+        &d8,
+        g,
+    );
+    // The fills on the best dispatch path this CPU has (AVX-512 or AVX2 lanes where
+    // present), with the default source and with each one.
+    for hash in [None, Some(HashSource::Compute), Some(HashSource::Table)] {
+        match hash {
+            None => mnoise::fill1(x, out),
+            Some(h) => mnoise::fill1_with(h, x, out),
+        }
+        .unwrap();
+        check_block(
+            &format!("fill1 ({hash:?}, {:?})", mnoise::dispatch()),
+            x,
+            out,
+            r,
+        );
+    }
+}
 
 #[test]
 #[ignore = "exhaustive: 2^32 inputs; run with --release --ignored"]
@@ -94,37 +125,14 @@ fn noise1_all_bit_patterns() {
                     total * t / threads / block * block,
                     total * (t + 1) / threads / block * block,
                 );
-                let (mut x, mut r, mut out) = (vec![0f32; BLOCK], [0f32; BLOCK], [0f32; BLOCK]);
+                let mut x = [0f32; BLOCK];
+                let (mut r, mut g, mut out) = ([0f32; BLOCK], [0f32; BLOCK], [0f32; BLOCK]);
                 let mut v = a;
                 while v < b {
-                    for j in (0..BLOCK).step_by(8) {
-                        let base = (v + j as u64) as u32;
-                        let bits = std::array::from_fn(|i| base + i as u32);
-                        r[j..j + 8].copy_from_slice(&check8(bits));
-                        for i in 0..8 {
-                            x[j + i] = f32::from_bits(bits[i]);
-                        }
+                    for (i, x) in x.iter_mut().enumerate() {
+                        *x = f32::from_bits((v + i as u64) as u32);
                     }
-                    // The fills on the best dispatch path this CPU has (AVX-512 or AVX2
-                    // lanes where present), with the default source and with each one.
-                    for hash in [None, Some(HashSource::Compute), Some(HashSource::Table)] {
-                        match hash {
-                            None => mnoise::fill1(&x, &mut out),
-                            Some(h) => mnoise::fill1_with(h, &x, &mut out),
-                        }
-                        .unwrap();
-                        for i in 0..BLOCK {
-                            assert!(
-                                same_bits(out[i], r[i]),
-                                "fill1 ({hash:?}, {:?}) at {:e} = {:08x}: {:e}, reference {:e}",
-                                mnoise::dispatch(),
-                                x[i],
-                                x[i].to_bits(),
-                                out[i],
-                                r[i]
-                            );
-                        }
-                    }
+                    check_noise1_block(&x, &mut r, &mut g, &mut out);
                     v += block;
                 }
             });
@@ -133,8 +141,12 @@ fn noise1_all_bit_patterns() {
     eprintln!("fills swept on {:?}", mnoise::dispatch());
 }
 
-fn cells<const N: usize>(shift: f32, sub: [f32; 4], f: impl Fn([f32; 4]) + Sync) {
+/// Every lattice cell of one period in `N` dimensions, `shift` plus `sub` within each, as
+/// groups of 8 points (distinct cells, one per lane; the last group is filled up with its
+/// first cell), shared among the cores.
+fn cells<const N: usize>(shift: f32, sub: [f32; 4], f: impl Fn(&[[f32; 4]; 8]) + Sync) {
     let cells = 61usize.pow(N as u32);
+    let groups = cells.div_ceil(8);
     let threads = std::thread::available_parallelism()
         .map_or(2, |n| n.get())
         .min(8);
@@ -142,14 +154,20 @@ fn cells<const N: usize>(shift: f32, sub: [f32; 4], f: impl Fn([f32; 4]) + Sync)
         for t in 0..threads {
             let f = &f;
             s.spawn(move || {
-                for c in (t..cells).step_by(threads) {
-                    let mut p = [0f32; 4];
-                    let mut r = c;
-                    for k in 0..N {
-                        p[k] = (r % 61) as f32 + shift + sub[k];
-                        r /= 61;
-                    }
-                    f(p);
+                for g in (t..groups).step_by(threads) {
+                    let p: [[f32; 4]; 8] = std::array::from_fn(|j| {
+                        let mut c = g * 8 + j;
+                        if c >= cells {
+                            c = g * 8;
+                        }
+                        let mut p = [0f32; 4];
+                        for k in 0..N {
+                            p[k] = (c % 61) as f32 + shift + sub[k];
+                            c /= 61;
+                        }
+                        p
+                    });
+                    f(&p);
                 }
             });
         }
@@ -158,20 +176,34 @@ fn cells<const N: usize>(shift: f32, sub: [f32; 4], f: impl Fn([f32; 4]) + Sync)
 
 macro_rules! all_paths {
     ($p:expr, $dim:literal, $s:ident, $x4:ident, $x8:ident, [$($k:literal),+], $indep:expr) => {{
-        let p: [f32; 4] = $p;
-        let r = mnoise::$s($(p[$k]),+);
-        let v4 = |f: fn($(all_paths!(@t $k f32x4)),+) -> f32x4| f($(f32x4::splat(p[$k])),+).to_array();
-        let v8 = |f: fn($(all_paths!(@t $k f32x8)),+) -> f32x8| f($(f32x8::splat(p[$k])),+).to_array();
-        let mut got = vec![("table", table::$s($(p[$k]),+))];
-        got.extend(v4(compute::$x4).map(|v| ("compute x4", v)));
-        got.extend(v4(table::$x4).map(|v| ("table x4", v)));
-        got.extend(v8(compute::$x8).map(|v| ("compute x8", v)));
-        got.extend(v8(table::$x8).map(|v| ("table x8", v)));
+        let p: &[[f32; 4]; 8] = $p;
+        let r = p.map(|p| mnoise::$s($(p[$k]),+));
+        let half = |h: usize, k: usize| f32x4::from(std::array::from_fn(|j| p[h * 4 + j][k]));
+        let v4 = |f: fn($(all_paths!(@t $k f32x4)),+) -> f32x4| {
+            [f($(half(0, $k)),+).to_array(), f($(half(1, $k)),+).to_array()].concat()
+        };
+        let v8 = |f: fn($(all_paths!(@t $k f32x8)),+) -> f32x8| {
+            f($(f32x8::from(p.map(|p| p[$k]))),+).to_array()
+        };
+        let mut got = vec![("table", p.map(|p| table::$s($(p[$k]),+)).to_vec())];
+        got.push(("compute x4", v4(compute::$x4)));
+        got.push(("table x4", v4(table::$x4)));
+        got.push(("compute x8", v8(compute::$x8).to_vec()));
+        got.push(("table x8", v8(table::$x8).to_vec()));
         if $indep {
-            got.push(("independent reference", reference::noise(&p[..$dim])));
+            got.push(("independent reference", p.map(|p| reference::noise(&p[..$dim])).to_vec()));
         }
         for (name, v) in got {
-            assert!(same_bits(v, r), "{name} noise{}({:?}) = {v:e}, reference {r:e}", $dim, &p[..$dim]);
+            for j in 0..8 {
+                assert!(
+                    same_bits(v[j], r[j]),
+                    "{name} noise{}({:?}) (lane {j}) = {:e}, reference {:e}",
+                    $dim,
+                    &p[j][..$dim],
+                    v[j],
+                    r[j]
+                );
+            }
         }
     }};
     (@t $k:literal $t:ty) => { $t };
