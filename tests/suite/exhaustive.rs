@@ -1,7 +1,7 @@
 //! Exhaustive sweeps, ignored by default (minutes in release; far longer in debug). CI
-//! runs them optimised, on the binaries of its host release build (`cargo test --release --
-//! --ignored`; these alone: `cargo test --release --test suite exhaustive:: -- --ignored`;
-//! the floor sweep of every lane width is a unit test in `src/lane.rs`).
+//! runs them optimised, with everything else: `cargo test --release -- --include-ignored`
+//! (these alone: `cargo test --release --test suite exhaustive:: -- --ignored`; the floor
+//! sweep of every lane width is a unit test in `src/lane.rs`).
 //!
 //! - `noise1` on all 2^32 f32 bit patterns: the scalar reference against the table scalar
 //!   path and the 4- and 8-lane kernels of both strategies, bit for bit (NaN == NaN);
