@@ -18,8 +18,9 @@ use common::{reference, same_bits};
 use mnoise::wide::{f32x4, f32x8};
 use mnoise::{HashSource, ModifiedNoise, compute, table};
 
-/// Panics at the first input where `got` and `want` differ in bits (NaN == NaN).
-fn check_block(name: &str, x: &[f32], got: &[f32], want: &[f32]) {
+/// Panics at the first input where `got` and `want` differ in bits (NaN == NaN). (`name`
+/// is formatted only then.)
+fn check_block(name: impl std::fmt::Display, x: &[f32], got: &[f32], want: &[f32]) {
     if let Some(i) = (0..x.len()).find(|&i| !same_bits(got[i], want[i])) {
         panic!(
             "{name} at {:e} = {:08x}: {:e}, reference {:e}",
@@ -34,6 +35,13 @@ fn check_block(name: &str, x: &[f32], got: &[f32], want: &[f32]) {
 /// Inputs per block of the sweep: every path runs on a whole block, one path after another
 /// (not 8 inputs through every path: 153 s instead of 179 for this test on a 2-vCPU Zen 4).
 const BLOCK: usize = 4096;
+
+/// `out` from `f` on each `W` consecutive inputs of `x` (a `W`-lane kernel on arrays).
+fn by_vectors<const W: usize>(x: &[f32], out: &mut [f32], f: impl Fn([f32; W]) -> [f32; W]) {
+    for (o, c) in out.chunks_exact_mut(W).zip(x.chunks_exact(W)) {
+        o.copy_from_slice(&f(*c.first_chunk::<W>().unwrap()));
+    }
+}
 
 /// Every path of `noise1` on the block `x`, against the scalar reference.
 fn check_noise1_block(
@@ -61,18 +69,14 @@ fn check_noise1_block(
         ("compute x4", compute::noise1_x4 as fn(f32x4) -> f32x4),
         ("table x4", table::noise1_x4),
     ] {
-        for (o, c) in out.chunks_exact_mut(4).zip(x.chunks_exact(4)) {
-            o.copy_from_slice(&f(f32x4::from(*c.first_chunk::<4>().unwrap())).to_array());
-        }
+        by_vectors::<4>(x, out, |c| f(f32x4::from(c)).to_array());
         check_block(name, x, out, r);
     }
     for (name, f) in [
         ("compute x8", compute::noise1_x8 as fn(f32x8) -> f32x8),
         ("table x8", table::noise1_x8),
     ] {
-        for (o, c) in out.chunks_exact_mut(8).zip(x.chunks_exact(8)) {
-            o.copy_from_slice(&f(f32x8::from(*c.first_chunk::<8>().unwrap())).to_array());
-        }
+        by_vectors::<8>(x, out, |c| f(f32x8::from(c)).to_array());
         check_block(name, x, out, r);
     }
     let table_d = ModifiedNoise::default().with_hash(HashSource::Table);
@@ -102,7 +106,7 @@ fn check_noise1_block(
         }
         .unwrap();
         check_block(
-            &format!("fill1 ({hash:?}, {:?})", mnoise::dispatch()),
+            format_args!("fill1 ({hash:?}, {:?})", mnoise::dispatch()),
             x,
             out,
             r,
