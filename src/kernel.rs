@@ -16,8 +16,6 @@
 use crate::hash::{CELLS, PERIOD, ROW};
 use crate::lane::{HashLanes, INV61, Lane, Pair};
 
-/// The lattice index is taken from the coordinate clamped to +-2^24 (docs/SPEC.md section 1).
-const CLAMP: f32 = 16_777_216.0;
 /// Most corners a kernel has (4D).
 pub(crate) const MAX_CORNERS: usize = 16;
 
@@ -82,13 +80,9 @@ pub(crate) fn axis<L: Lane>(c: L, dims: usize) -> Axis<L> {
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 pub(crate) fn axis_r<L: Lane>(c: L, dims: usize) -> (Axis<L>, L) {
-    let fl = c.floor();
-    let f = c - fl;
+    let (f, l) = c.fraction_and_floor();
     let f1 = f - L::splat(1.0);
     let s = ((f * f) * f) * ((f * ((f * L::splat(6.0)) - L::splat(15.0))) + L::splat(10.0));
-    // Clamping `floor(c)` is the same as flooring the clamped `c` (the bounds are
-    // integers). A NaN fails `<=` and becomes the upper bound, so `i` stays in range.
-    let l = fl.clamp_nan_high(L::splat(-CLAMP), L::splat(CLAMP));
     // Euclidean `l mod 61`, exact: `q` is the rounded quotient (off by at most 0.033
     // before rounding, as |l/61| < 2^18.1), so `r = l - 61q` is exact and in -61..=60.
     let q = (l * L::splat(INV61)).round_small();
@@ -472,6 +466,7 @@ pub(crate) fn interpolate_carry<L: Lane, const N: usize, const D: bool>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::lane::CLAMP;
     use wide::{f32x4, f32x8};
 
     #[test]

@@ -15,6 +15,8 @@ use wide::{f32x4, f32x8, f32x16, u32x4, u32x8, u32x16};
 pub(crate) const SIGN: u32 = 0x8000_0000;
 /// The most lanes any `Lane` type has (the size of scratch buffers for one vector).
 pub(crate) const MAX_LANES: usize = 32;
+/// The lattice index is taken from the coordinate clamped to +-2^24 (docs/SPEC.md section 1).
+pub(crate) const CLAMP: f32 = 16_777_216.0;
 
 /// [`Lane::add61_if_negative`] by a compare and a select: its default, and the scalar x86
 /// form's in 1D and 2D.
@@ -83,6 +85,19 @@ pub trait Lane:
     fn clamp_nan_high(self, lo: Self, hi: Self) -> Self {
         let l = Self::select_le(self, hi, self, hi);
         Self::select_ge(l, lo, l, lo)
+    }
+    /// The floor terms of one axis (docs/SPEC.md sections 1 and 3): the fraction `self -
+    /// floor(self)` (of the unclamped coordinate, with its bits) and `floor(clamp(self))`,
+    /// the floor of the coordinate clamped to `+-CLAMP` (an integer, whose zero may be
+    /// either; NaN gives `CLAMP`). By [`floor`] and [`clamp_nan_high`] by default.
+    ///
+    /// [`floor`]: Self::floor
+    /// [`clamp_nan_high`]: Self::clamp_nan_high
+    #[inline(always)]
+    fn fraction_and_floor(self) -> (Self, Self) {
+        let fl = self.floor();
+        let l = fl.clamp_nan_high(Self::splat(-CLAMP), Self::splat(CLAMP));
+        (self - fl, l)
     }
     /// `x` rounded to the nearest integer, ties to even, for `|x| < 2^22` (the kernel's
     /// quotients): `(x + 1.5 * 2^23) - 1.5 * 2^23` by default, exact there; a lane type
@@ -350,6 +365,54 @@ impl Lane for f32 {
         let r = if t > self { t - 1.0 } else { t };
         let r = f32::from_bits(r.to_bits() | sign);
         if bits & !SIGN < 0x4B00_0000 { r } else { self }
+    }
+    /// On x86 with SSE2, without [`floor`](Lane::floor): the clamp first, then the
+    /// clamped value's floor by truncation through `i32`, and the fraction from the clamped
+    /// value. In loops around the scalar functions LLVM makes the truncation one
+    /// `cvttps2dq` for four lanes, where [`floor`](Lane::floor)'s additions, sign work and
+    /// selects, and the clamp after it, took about 20 instructions per axis and vector.
+    /// Instructions per call (`cargo bench --bench instructions`, SSE2), before -> after:
+    /// 1D 75.1 -> 63.1, 2D 177.1 -> 158.1, 3D 297.1 -> 285.1, 4D 513.1 -> 508.1; a loop of
+    /// `noise2` 6.1-6.8 -> 5.4-6.0 ns per point (`compare`'s `mnoise (scalar loop)` rows,
+    /// Zen 4, default build, the two builds alternated three times).
+    ///
+    /// The same bits as the default, for every input:
+    /// - `|x| <= 2^24` (finite): `c = x`; `t` is `trunc(c)`, exact; where `t > c` (`c`
+    ///   negative and not an integer) the floor is `t - 1`, elsewhere `t`; so `l =
+    ///   floor(x)`, but for `x = -0`, where it is `+0` (the same integer). `c - l` is then
+    ///   `x - floor(x)`, rounded once as the default's, but for `x = -0`, where it is `-0`
+    ///   against the default's `+0`; adding `x - x = +0` turns that `-0` into `+0` and
+    ///   leaves every other value as it is (the default's fraction is never `-0`: a
+    ///   difference is `-0` only for `-0 - +0`).
+    /// - `|x| > 2^24` (finite): `x` is an integer, so the default's fraction is `+0`, and
+    ///   here `c = l = +-2^24`, `(c - l) + (x - x) = +0`.
+    /// - infinities and NaN: `x - x` is NaN, as the default's fraction (`inf - inf`); `l`
+    ///   is `2^24` for a NaN (`c` is), and `floor(clamp(+-inf)) = +-2^24`.
+    ///
+    /// The unit tests compare it with the default on a spread of bit patterns, and the
+    /// exhaustive one on all 2^32 (`cargo test --release -- --ignored`).
+    #[cfg(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2"
+    ))]
+    #[inline(always)]
+    fn fraction_and_floor(self) -> (Self, Self) {
+        // The clamp written out here (not `clamp_nan_high`), since the conversion's
+        // soundness rests on it: a NaN fails `<=` and becomes `CLAMP`.
+        let c = if self <= CLAMP { self } else { CLAMP };
+        let c = if c >= -CLAMP { c } else { -CLAMP };
+        // SAFETY: `c` is finite and in `-2^24..=2^24` (the two lines above), so its
+        // truncation is representable in an `i32`, which is all `to_int_unchecked` asks.
+        // (`c as i32` saturates, which SSE2 cannot do in a vector: in a loop of `noise2`
+        // LLVM made it four scalar conversions, each with two compares and selects.)
+        #[allow(unsafe_code)]
+        let t = unsafe { c.to_int_unchecked::<i32>() };
+        // `t - 1` where `t > c`; `|t| <= 2^24`, so neither this nor the conversions round.
+        let l = (t - i32::from(t as f32 > c)) as f32;
+        // `self - self`: `+0`, or NaN for a non-finite `self` (not foldable in IEEE).
+        #[allow(clippy::eq_op)]
+        let zero_or_nan = self - self;
+        ((c - l) + zero_or_nan, l)
     }
     #[inline(always)]
     fn select_lt(a: Self, b: Self, t: Self, f: Self) -> Self {
@@ -1082,8 +1145,9 @@ mod tests {
         }
     }
 
-    /// Every width's floor against `libm::floorf` on 16 consecutive patterns from `b`.
-    fn check16(b: u32) {
+    /// Every width's floor against `libm::floorf` on 16 consecutive patterns from `b`, and
+    /// [`Lane::fraction_and_floor`] (every width's with `widths`).
+    fn check16(b: u32, widths: bool) {
         let xs: [f32; 16] = core::array::from_fn(|k| f32::from_bits(b.wrapping_add(k as u32)));
         let want = xs.map(libm::floorf);
         let (mut x4, mut x8) = ([0f32; 16], [0f32; 16]);
@@ -1102,6 +1166,51 @@ mod tests {
             assert!(same(want[k], x8[k]), "x8 floor({x:e} = {bits:08x})");
             assert!(same(want[k], x16[k]), "x16 floor({x:e} = {bits:08x})");
         }
+        check_fraction_and_floor(&xs, &want, widths);
+    }
+
+    /// [`Lane::fraction_and_floor`] against its definition on the floors `fl` of `xs`
+    /// (`libm::floorf`): the fraction's bits, and the clamped floor as a value (a zero may
+    /// have either sign); of `f32`, and with `widths` of every width (whose default is
+    /// checked through `floor`, so the exhaustive sweep leaves them out to save time).
+    fn check_fraction_and_floor(xs: &[f32; 16], fl: &[f32; 16], widths: bool) {
+        let check = |name: &str, k: usize, (f, l): (f32, f32)| {
+            let (x, fl) = (xs[k], fl[k]);
+            let want_l = if fl.is_nan() {
+                CLAMP
+            } else {
+                fl.clamp(-CLAMP, CLAMP)
+            };
+            let bits = x.to_bits();
+            assert!(
+                same(x - fl, f),
+                "{name} fraction({x:e} = {bits:08x}): {f:e}"
+            );
+            assert!(
+                l == want_l,
+                "{name} clamped floor({x:e} = {bits:08x}): {l:e}"
+            );
+        };
+        for (k, x) in xs.iter().enumerate() {
+            check("f32", k, x.fraction_and_floor());
+        }
+        if !widths {
+            return;
+        }
+        macro_rules! width {
+            ($t:ty, $n:literal) => {
+                for (j, c) in xs.chunks_exact($n).enumerate() {
+                    let (f, l) = <$t>::from(*c.first_chunk::<$n>().unwrap()).fraction_and_floor();
+                    let (f, l) = (f.to_array(), l.to_array());
+                    for k in 0..$n {
+                        check(stringify!($t), j * $n + k, (f[k], l[k]));
+                    }
+                }
+            };
+        }
+        width!(f32x4, 4);
+        width!(f32x8, 8);
+        width!(f32x16, 16);
     }
 
     /// Every floor (scalar, and each lane width on this build's backend) agrees with
@@ -1111,8 +1220,8 @@ mod tests {
     fn floor_matches_libm() {
         let mut b = 0u32;
         loop {
-            check16(b);
-            check16(b ^ SIGN);
+            check16(b, true);
+            check16(b ^ SIGN, true);
             match b.checked_add(65_521 * 16) {
                 Some(n) => b = n,
                 None => break,
@@ -1120,8 +1229,8 @@ mod tests {
         }
         for e in 126u32..=150 {
             for m in (0..1u32 << 23).step_by(251 * 16) {
-                check16((e << 23) | m);
-                check16(SIGN | (e << 23) | m);
+                check16((e << 23) | m, true);
+                check16(SIGN | (e << 23) | m, true);
             }
         }
         for x in [
@@ -1141,7 +1250,7 @@ mod tests {
             f32::NEG_INFINITY,
             f32::NAN,
         ] {
-            check16(x.to_bits());
+            check16(x.to_bits(), true);
         }
     }
 
@@ -1159,7 +1268,7 @@ mod tests {
             for t in 0..threads {
                 s.spawn(move || {
                     for block in blocks * t / threads..blocks * (t + 1) / threads {
-                        check16((block * 16) as u32);
+                        check16((block * 16) as u32, false);
                     }
                 });
             }

@@ -127,9 +127,11 @@
 //!   run on AVX-512F lanes when the build lacks AVX-512 and the CPU has it, else on AVX2
 //!   lanes when the build lacks AVX2 (the default target is SSE2 only) and the CPU has it,
 //!   detected once with CPUID ([`dispatch`], [`limit_dispatch`]). Same bits on every path;
-//!   no effect on other targets or on the lane functions. This is the crate's only `unsafe`
+//!   no effect on other targets or on the lane functions. This is the crate's `unsafe`
 //!   code (`core::arch` intrinsics behind the detection; the soundness arguments are in
-//!   `src/cpu.rs`, `src/avx2.rs` and `src/avx512.rs`). Turn it off with
+//!   `src/cpu.rs`, `src/avx2.rs` and `src/avx512.rs`), with one statement besides, in any
+//!   x86 build: the scalar lane's conversion of a clamped coordinate to `i32`
+//!   (`src/lane.rs`, its argument beside it). Turn the dispatch off with
 //!   `default-features = false` to keep the build's own lanes.
 //! - `noise`: [`ModifiedNoise`] implements the `noise` crate's (noise-rs 0.9) `NoiseFn<f64,
 //!   2..=4>` and `Seedable`, so that `noise::Fbm::<ModifiedNoise>` and noise-rs's map
