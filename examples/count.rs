@@ -101,6 +101,20 @@ fn main() {
             );
         }
     }
+    // The scalar functions in a plain loop, as a user writes it (and as `compare`'s
+    // `mnoise (scalar loop)` rows do): what the compiler makes of them on this target.
+    for dim in 1..=4 {
+        case(&mut names, format!("loop noise{dim}"), || {
+            let o = black_box(&mut out[..]);
+            match dim {
+                1 => (0..o.len()).for_each(|i| o[i] = mnoise::noise1(xs[i])),
+                2 => (0..o.len()).for_each(|i| o[i] = mnoise::noise2(xs[i], ys[i])),
+                3 => (0..o.len()).for_each(|i| o[i] = mnoise::noise3(xs[i], ys[i], zs[i])),
+                _ => (0..o.len()).for_each(|i| o[i] = mnoise::noise4(xs[i], ys[i], zs[i], ws[i])),
+            }
+            Ok::<(), ()>(())
+        });
+    }
     for name in &names {
         println!("{name}");
     }

@@ -366,15 +366,19 @@ impl Lane for f32 {
         let r = f32::from_bits(r.to_bits() | sign);
         if bits & !SIGN < 0x4B00_0000 { r } else { self }
     }
-    /// On x86 with SSE2, without [`floor`](Lane::floor): the clamp first, then the
-    /// clamped value's floor by truncation through `i32`, and the fraction from the clamped
-    /// value. In loops around the scalar functions LLVM makes the truncation one
-    /// `cvttps2dq` for four lanes, where [`floor`](Lane::floor)'s additions, sign work and
-    /// selects, and the clamp after it, took about 20 instructions per axis and vector.
-    /// Instructions per call (`cargo bench --bench instructions`, SSE2), before -> after:
-    /// 1D 75.1 -> 63.1, 2D 177.1 -> 158.1, 3D 297.1 -> 285.1, 4D 513.1 -> 508.1; a loop of
-    /// `noise2` 6.1-6.8 -> 5.4-6.0 ns per point (`compare`'s `mnoise (scalar loop)` rows,
-    /// Zen 4, default build, the two builds alternated three times).
+    /// On x86 with SSE2 and on aarch64, without [`floor`](Lane::floor): the clamp first,
+    /// then the clamped value's floor by truncation through `i32`, and the fraction from
+    /// the clamped value. In loops around the scalar functions LLVM makes the truncation
+    /// one `cvttps2dq` (x86) or `fcvtzs` (aarch64) for four lanes, where x86's
+    /// [`floor`](Lane::floor) (additions, sign work and selects) and the clamp after it took
+    /// about 20 instructions per axis and vector. Before -> after: x86 instructions per
+    /// call (`cargo bench --bench instructions`, SSE2) 1D 75.1 -> 63.1, 2D 177.1 -> 158.1,
+    /// 3D 297.1 -> 285.1, 4D 513.1 -> 508.1; a loop of `noise2` 6.1-6.8 -> 5.4-6.0 ns per
+    /// point (`compare`'s `mnoise (scalar loop)` rows, Zen 4, default build, the two builds
+    /// alternated three times); aarch64 instructions per point of the loops
+    /// (`benches/count_qemu.py`, `loop noise1..4`) 14.5 -> 13.8, 37.5 -> 35.9, 83.5 ->
+    /// 80.2, 186.9 -> 182.8. Not on 32-bit Arm (its `floor` is already a conversion) nor
+    /// wasm32 (not measured there).
     ///
     /// The same bits as the default, for every input:
     /// - `|x| <= 2^24` (finite): `c = x`; `t` is `trunc(c)`, exact; where `t > c` (`c`
@@ -391,9 +395,12 @@ impl Lane for f32 {
     ///
     /// The unit tests compare it with the default on a spread of bit patterns, and the
     /// exhaustive one on all 2^32 (`cargo test --release -- --ignored`).
-    #[cfg(all(
-        any(target_arch = "x86", target_arch = "x86_64"),
-        target_feature = "sse2"
+    #[cfg(any(
+        all(
+            any(target_arch = "x86", target_arch = "x86_64"),
+            target_feature = "sse2"
+        ),
+        target_arch = "aarch64"
     ))]
     #[inline(always)]
     fn fraction_and_floor(self) -> (Self, Self) {
@@ -404,9 +411,13 @@ impl Lane for f32 {
         // SAFETY: `c` is finite and in `-2^24..=2^24` (the two lines above), so its
         // truncation is representable in an `i32`, which is all `to_int_unchecked` asks.
         // (`c as i32` saturates, which SSE2 cannot do in a vector: in a loop of `noise2`
-        // LLVM made it four scalar conversions, each with two compares and selects.)
+        // LLVM made it four scalar conversions, each with two compares and selects.
+        // aarch64's conversion saturates by itself, so `as i32` is one instruction there.)
+        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
         #[allow(unsafe_code)]
         let t = unsafe { c.to_int_unchecked::<i32>() };
+        #[cfg(target_arch = "aarch64")]
+        let t = c as i32;
         // `t - 1` where `t > c`; `|t| <= 2^24`, so neither this nor the conversions round.
         let l = (t - i32::from(t as f32 > c)) as f32;
         // `self - self`: `+0`, or NaN for a non-finite `self` (not foldable in IEEE).
