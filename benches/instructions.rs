@@ -89,6 +89,10 @@ const CASES: &[&str] = &[
     "source AVX2 3D table",
     "source AVX2 4D compute",
     "source AVX2 4D table",
+    // The fractal's scalar call in a loop over points (`Fractal::eval2` / `eval3`, the
+    // `compare` bench's `loop Fractal::evalN` rows), 3 octaves of lacunarity 2 as in the fBm grids.
+    "2D scalar fBm 3 octaves",
+    "3D scalar fBm 3 octaves",
 ];
 
 macro_rules! lanes {
@@ -132,6 +136,16 @@ fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> u
             _ => mnoise::fill4_with(h, &x[..N], &y[..N], &z[..N], &w[..N], &mut out[..N]),
         }
         .unwrap();
+        return N;
+    }
+    if case.ends_with(" scalar fBm 3 octaves") {
+        let f = mnoise::Fractal::fbm(3).with_lacunarity(2.0);
+        for i in 0..N {
+            out[i] = match dim {
+                2 => f.eval2(x[i], y[i]),
+                _ => f.eval3(x[i], y[i], z[i]),
+            };
+        }
         return N;
     }
     if let Some((rest, what)) = case.split_once(" 1/16 fBm 3 octaves ") {

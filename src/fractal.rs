@@ -444,6 +444,122 @@ fn eval_with<L: Lane, const N: usize, const D: bool>(f: &Fractal, p: [L; N]) -> 
     }
 }
 
+/// The fractal at one point ([`Fractal::eval2`] and the like): [`eval_with`] on `f32`, but
+/// where the target has 128-bit vectors, its octaves four at a time in the lanes of one
+/// `f32x4` kernel call (octave `j` in lane `j`, at the point times that octave's
+/// frequency), then summed one by one in octave order as [`eval_carry`] sums them. Each
+/// lane is the kernel on its own coordinates, with the bits of the scalar kernel (every path
+/// has them), and the sums are the same operations in the same order, so the result has the
+/// bits of [`eval_with`]. A lone octave (one octave, or the last of five) runs on `f32`.
+///
+/// A loop over points of the scalar call is what a user writes; LLVM cannot vectorize it
+/// across points around the octave loop, so without this every octave ran alone.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn eval_point<const N: usize>(f: &Fractal, p: [f32; N]) -> f32 {
+    #[cfg(any(
+        all(
+            any(target_arch = "x86", target_arch = "x86_64"),
+            target_feature = "sse2"
+        ),
+        all(target_arch = "aarch64", target_feature = "neon"),
+        all(target_arch = "wasm32", target_feature = "simd128")
+    ))]
+    {
+        let off = offsets(f.seed);
+        match f.hash {
+            HashSource::Compute => eval_octave_lanes::<Compute, N>(f, f.scale(N), &off, p),
+            HashSource::Table => eval_octave_lanes::<Table, N>(f, f.scale(N), &off, p),
+        }
+    }
+    #[cfg(not(any(
+        all(
+            any(target_arch = "x86", target_arch = "x86_64"),
+            target_feature = "sse2"
+        ),
+        all(target_arch = "aarch64", target_feature = "neon"),
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )))]
+    {
+        eval_with::<f32, N, false>(f, p).0
+    }
+}
+
+/// [`eval_point`]'s octaves in lanes.
+#[allow(dead_code)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn eval_octave_lanes<S: kernel::Strategy, const N: usize>(
+    f: &Fractal,
+    (norm, lo): (f32, f32),
+    off: &[u32; 4],
+    p: [f32; N],
+) -> f32 {
+    use wide::f32x4;
+    let off = kernel::seed_offsets(off);
+    let damped = f.kind == FractalKind::DampedFbm;
+    let mut sum = 0.0f32;
+    let mut acc = [0.0f32; N];
+    let mut params = f.octave_params();
+    loop {
+        // The next (up to) four octaves' frequencies and amplitudes.
+        let mut oct = [(0.0f32, 0.0f32); 4];
+        let mut k = 0;
+        while k < 4 {
+            match params.next() {
+                Some(fa) => oct[k] = fa,
+                None => break,
+            }
+            k += 1;
+        }
+        // The octaves' noise values (and gradients, for the damped sum's terms).
+        let mut n = [0.0f32; 4];
+        let mut g = [[0.0f32; N]; 4];
+        if k == 1 {
+            let mut q = p;
+            for c in &mut q {
+                *c *= oct[0].0;
+            }
+            if damped {
+                (n[0], g[0]) = kernel::noise_d::<f32, S, N>(q, off);
+            } else {
+                n[0] = kernel::noise::<f32, S, N>(q, off);
+            }
+        } else if k > 1 {
+            let freq = f32x4::from([oct[0].0, oct[1].0, oct[2].0, oct[3].0]);
+            let mut q = [f32x4::splat(0.0); N];
+            for c in 0..N {
+                q[c] = f32x4::splat(p[c]) * freq;
+            }
+            if damped {
+                let (nv, gv) = kernel::noise_d::<f32x4, S, N>(q, off);
+                n = nv.to_array();
+                for c in 0..N {
+                    let gc = gv[c].to_array();
+                    for j in 0..4 {
+                        g[j][c] = gc[j];
+                    }
+                }
+            } else {
+                n = kernel::noise::<f32x4, S, N>(q, off).to_array();
+            }
+        }
+        // Summed in octave order, as `eval_carry` sums them.
+        for j in 0..k {
+            let t = if damped {
+                damped_term(&mut acc, &g[j], n[j])
+            } else {
+                term::<f32, N>(f.kind, n[j])
+            };
+            sum += oct[j].1 * t;
+        }
+        if k < 4 {
+            break;
+        }
+    }
+    finish(norm, lo, sum)
+}
+
 /// A fractal as values (`D` false, no extra outputs) or with its gradient (`D` true, `N`
 /// gradient outputs), for the batch and grid fills.
 #[derive(Clone, Copy)]
@@ -570,7 +686,7 @@ macro_rules! fractal_methods {
             #[inline]
             #[must_use]
             pub fn $eval(&self, $($x: f32),+) -> f32 {
-                eval_with::<f32, $dim, false>(self, [$($x),+]).0
+                eval_point::<$dim>(self, [$($x),+])
             }
 
             #[doc = concat!("The fractal of ", $dim, "D noise on 4 lanes (same bits as [`Fractal::",
