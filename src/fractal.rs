@@ -445,7 +445,7 @@ fn eval_with<L: Lane, const N: usize, const D: bool>(f: &Fractal, p: [L; N]) -> 
 }
 
 /// The fractal at one point ([`Fractal::eval2`] and the like): [`eval_with`] on `f32`, but
-/// where the target has 128-bit vectors, its octaves four at a time in the lanes of one
+/// on x86 (SSE2; measured there, not on aarch64 or wasm32), its octaves four at a time in the lanes of one
 /// `f32x4` kernel call (octave `j` in lane `j`, at the point times that octave's
 /// frequency), then summed one by one in octave order as [`eval_carry`] sums them. Each
 /// lane is the kernel on its own coordinates, with the bits of the scalar kernel (every path
@@ -457,13 +457,9 @@ fn eval_with<L: Lane, const N: usize, const D: bool>(f: &Fractal, p: [L; N]) -> 
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn eval_point<const N: usize>(f: &Fractal, p: [f32; N]) -> f32 {
-    #[cfg(any(
-        all(
-            any(target_arch = "x86", target_arch = "x86_64"),
-            target_feature = "sse2"
-        ),
-        all(target_arch = "aarch64", target_feature = "neon"),
-        all(target_arch = "wasm32", target_feature = "simd128")
+    #[cfg(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2"
     ))]
     {
         let off = offsets(f.seed);
@@ -472,13 +468,9 @@ fn eval_point<const N: usize>(f: &Fractal, p: [f32; N]) -> f32 {
             HashSource::Table => eval_octave_lanes::<Table, N>(f, f.scale(N), &off, p),
         }
     }
-    #[cfg(not(any(
-        all(
-            any(target_arch = "x86", target_arch = "x86_64"),
-            target_feature = "sse2"
-        ),
-        all(target_arch = "aarch64", target_feature = "neon"),
-        all(target_arch = "wasm32", target_feature = "simd128")
+    #[cfg(not(all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2"
     )))]
     {
         eval_with::<f32, N, false>(f, p).0
