@@ -445,12 +445,13 @@ fn eval_with<L: Lane, const N: usize, const D: bool>(f: &Fractal, p: [L; N]) -> 
 }
 
 /// The fractal at one point ([`Fractal::eval2`] and the like): [`eval_with`] on `f32`, but
-/// on x86 (SSE2; measured there, not on aarch64 or wasm32), its octaves four at a time in the lanes of one
-/// `f32x4` kernel call (octave `j` in lane `j`, at the point times that octave's
-/// frequency), then summed one by one in octave order as [`eval_carry`] sums them. Each
-/// lane is the kernel on its own coordinates, with the bits of the scalar kernel (every path
-/// has them), and the sums are the same operations in the same order, so the result has the
-/// bits of [`eval_with`]. A lone octave (one octave, or the last of five) runs on `f32`.
+/// on x86 (SSE2; measured there, not on aarch64 or wasm32) its octaves four at a time in
+/// the lanes of one `f32x4` kernel call (octave `j` in lane `j`, at the point times that
+/// octave's frequency), then summed one by one in octave order as [`eval_carry`] sums
+/// them. Each lane is the kernel on its own coordinates, with the bits of the scalar kernel
+/// (every path has them), and the sums are the same operations in the same order, so the
+/// result has the bits of [`eval_with`]. A lone octave (one octave, or the last of five)
+/// runs on `f32`.
 ///
 /// A loop over points of the scalar call is what a user writes; LLVM cannot vectorize it
 /// across points around the octave loop, so without this every octave ran alone.

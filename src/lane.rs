@@ -393,8 +393,8 @@ impl Lane for f32 {
     /// - infinities and NaN: `x - x` is NaN, as the default's fraction (`inf - inf`); `l`
     ///   is `2^24` for a NaN (`c` is), and `floor(clamp(+-inf)) = +-2^24`.
     ///
-    /// The unit tests compare it with the default on a spread of bit patterns, and the
-    /// exhaustive one on all 2^32 (`cargo test --release -- --ignored`).
+    /// The unit tests compare it with its definition (on `libm::floorf`) on a spread of bit
+    /// patterns, and the exhaustive one on all 2^32 (`cargo test --release -- --ignored`).
     #[cfg(any(
         all(
             any(target_arch = "x86", target_arch = "x86_64"),
