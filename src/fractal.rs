@@ -458,28 +458,22 @@ fn eval_with<L: Lane, const N: usize, const D: bool>(f: &Fractal, p: [L; N]) -> 
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn eval_point<const N: usize>(f: &Fractal, p: [f32; N]) -> f32 {
-    #[cfg(all(
+    // One condition, both arms compiled everywhere (`f32x4` exists on every target).
+    if cfg!(all(
         any(target_arch = "x86", target_arch = "x86_64"),
         target_feature = "sse2"
-    ))]
-    {
+    )) {
         let off = offsets(f.seed);
         match f.hash {
             HashSource::Compute => eval_octave_lanes::<Compute, N>(f, f.scale(N), &off, p),
             HashSource::Table => eval_octave_lanes::<Table, N>(f, f.scale(N), &off, p),
         }
-    }
-    #[cfg(not(all(
-        any(target_arch = "x86", target_arch = "x86_64"),
-        target_feature = "sse2"
-    )))]
-    {
+    } else {
         eval_with::<f32, N, false>(f, p).0
     }
 }
 
 /// [`eval_point`]'s octaves in lanes.
-#[allow(dead_code)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn eval_octave_lanes<S: kernel::Strategy, const N: usize>(
