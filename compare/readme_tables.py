@@ -11,6 +11,13 @@ and path of the run's `sources` workloads, ns/sample per dimension, and where th
 `source build ...` and `source AVX2 ...` cases: the build's lanes and the AVX2 lanes).
 
     python3 readme_tables.py --sources run.txt [instructions.txt]
+
+With `--targets`, issue 10's and issue 12's ratios, one line per target and run: mnoise's
+batches against the fastest peer (4096 / 1M points), the 3-octave fBm on 1M 3D points, the
+scalar loop against noise-functions and fastnoise-lite, and the grids against the
+write-only row (and the 3D fBm grid against the one-octave grid) of the same run.
+
+    python3 readme_tables.py --targets run1.txt [run2.txt ...]
 """
 import sys
 
@@ -84,16 +91,71 @@ def sources(path, ir_path):
         print(f"| {name} | " + " | ".join(row) + " |")
 
 
-def main():
-    if sys.argv[1] == "--sources":
-        sources(sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None)
-        return
-    title, path = sys.argv[1], sys.argv[2]
+PEERS = IMPLS[4:]
+
+
+def read_ns(path):
     ns = {}
     for line in open(path):
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
         if len(cells) >= 4 and cells[0] and cells[3].replace(".", "", 1).isdigit():
             ns[(cells[0], cells[1])] = float(cells[3])
+    return ns
+
+
+def targets(paths):
+    """Prints, per run, the ratios issue 10's and issue 12's targets are stated in."""
+    for path in paths:
+        ns = read_ns(path)
+
+        def get(w, i):
+            v = ns.get((w, i))
+            if v is None:
+                sys.exit(f"{path}: no row for {i!r} in {w!r}")
+            return v
+
+        def fastest_peer(w):
+            have = [(ns[(w, p)], p) for p in PEERS if (w, p) in ns]
+            if not have:
+                sys.exit(f"{path}: no peer rows in {w!r}")
+            return min(have)
+
+        print(f"{path}:")
+        for d in ("2D", "3D", "4D"):
+            parts = []
+            for n in ("4096", "1M"):
+                w = f"scat{d[0]} {n} 1 oct"
+                t, p = fastest_peer(w)
+                parts.append(f"{t / get(w, 'mnoise'):.2f}x ({p})")
+            print(f"  batches {d}, 4096 / 1M points, fastest peer / mnoise: " + " / ".join(parts))
+        w = "scat3 1M fBm 3 oct"
+        t, p = fastest_peer(w)
+        print(f"  fBm 3 octaves, 1M points 3D: {t / get(w, 'mnoise'):.2f}x ({p})")
+        for d in ("2D", "3D"):
+            parts = []
+            for peer in ("noise-functions", "fastnoise-lite"):
+                r = [get(f"scat{d[0]} {n} 1 oct", peer) / get(f"scat{d[0]} {n} 1 oct", "mnoise (scalar loop)")
+                     for n in ("4096", "1M")]
+                parts.append(f"{r[0]:.2f} / {r[1]:.2f}x {peer}")
+            print(f"  scalar loop {d}, 4096 / 1M points: " + ", ".join(parts))
+        for w, label in (("grid2 512^2 1 oct", "grid 2D"), ("grid3 64^3 1 oct", "grid 3D")):
+            g, wr = get(w, "mnoise"), get(w, "write only")
+            print(f"  {label}: {g:.3g} ns, {g / wr:.2f}x write-only ({wr:.3g} ns)")
+        one, fbm = get("grid3 64^3 1 oct", "mnoise"), get("grid3 64^3 fBm 3 oct", "mnoise")
+        octs = get("grid3 64^3 fBm 3 oct", "mnoise (its octaves as grids)")
+        print(f"  grid 3D fBm 3 octaves: {fbm:.3g} ns, {fbm / one:.2f}x the one-octave grid, "
+              f"{fbm / octs:.2f}x its octaves as grids ({octs:.3g} ns)")
+
+
+def main():
+    if sys.argv[1] == "--targets":
+        targets(sys.argv[2:])
+        return
+    if sys.argv[1] == "--sources":
+        sources(sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None)
+        return
+    title, path = sys.argv[1], sys.argv[2]
+    ns = read_ns(path)
     print(f"| {title} | " + " | ".join(IMPLS) + " |")
     print("|---" * (len(IMPLS) + 1) + "|")
     for label, w in WORKLOADS:

@@ -1,66 +1,105 @@
-//! How many 8-lane `f32` additions and multiplications this CPU completes per nanosecond:
-//! the rates that bound the grid loops (README, "Grids at the floor").
+//! How many 8-lane and 16-lane `f32` additions and multiplications this CPU completes per
+//! nanosecond: the rates that bound the grid loops (README, "Grids at the floor").
 //! `cd compare && cargo bench --bench ports`.
 //!
 //! Each case runs 12 independent chains of one AVX instruction (`vaddps`, `vmulps`, or six
 //! chains of each), so that throughput, not latency, bounds it; the `latency` case runs one
 //! dependent chain of `vaddps`. The operand is a `black_box`ed 0.0 (additions) or 1.0
 //! (multiplications), so the values never change and the compiler cannot fold the chains.
-//! Best of 9 rounds of about 50 ms each. Then the floors that follow from the addition rate:
-//! the grid loops' additions and subtractions per vector of 8 samples (counted in their
-//! disassembly, see the README) over the rate.
+//! Each case on 256-bit (`ymm`) vectors, and where the CPU has AVX-512F on 512-bit (`zmm`)
+//! ones too (the rate of the AVX-512 grid loops). Best of 9 rounds of about 50 ms each. Then
+//! the floors that follow from the addition rate: the grid loops' additions and subtractions
+//! per vector (counted in their disassembly, see the README) over the rate.
 
 #[cfg(target_arch = "x86_64")]
 mod x86 {
-    use std::arch::x86_64::{__m256, _mm256_add_ps, _mm256_mul_ps, _mm256_set1_ps};
+    use std::arch::x86_64::{
+        __m256, __m512, _mm256_add_ps, _mm256_mul_ps, _mm256_set1_ps, _mm512_add_ps, _mm512_mul_ps,
+        _mm512_set1_ps,
+    };
     use std::hint::black_box;
     use std::time::Instant;
 
     /// Chains per case: more than the pipes times the latency (2 x 3 on Zen 3).
     const CHAINS: usize = 12;
 
-    #[target_feature(enable = "avx")]
-    fn run(kind: u8, steps: u64) -> f32 {
-        let add = _mm256_set1_ps(black_box(0.0));
-        let mul = _mm256_set1_ps(black_box(1.0));
-        let mut acc = [_mm256_set1_ps(black_box(1.0)); CHAINS];
-        for _ in 0..steps {
-            match kind {
-                0 => {
-                    for a in acc.iter_mut() {
-                        *a = _mm256_add_ps(*a, add);
+    /// `fn $name(kind, steps)`: case `kind` (0 additions, 1 multiplications, 2 both, 3 one
+    /// dependent chain of additions) on one vector type, `steps` times.
+    macro_rules! chains {
+        ($name:ident, $feature:literal, $V:ty, $lanes:literal, $set1:ident, $add:ident, $mul:ident) => {
+            #[target_feature(enable = $feature)]
+            fn $name(kind: u8, steps: u64) -> f32 {
+                let add = $set1(black_box(0.0));
+                let mul = $set1(black_box(1.0));
+                let mut acc = [$set1(black_box(1.0)); CHAINS];
+                for _ in 0..steps {
+                    match kind {
+                        0 => {
+                            for a in acc.iter_mut() {
+                                *a = $add(*a, add);
+                            }
+                        }
+                        1 => {
+                            for a in acc.iter_mut() {
+                                *a = $mul(*a, mul);
+                            }
+                        }
+                        2 => {
+                            for (k, a) in acc.iter_mut().enumerate() {
+                                *a = if k % 2 == 0 {
+                                    $add(*a, add)
+                                } else {
+                                    $mul(*a, mul)
+                                };
+                            }
+                        }
+                        _ => acc[0] = $add(acc[0], add),
                     }
                 }
-                1 => {
-                    for a in acc.iter_mut() {
-                        *a = _mm256_mul_ps(*a, mul);
-                    }
-                }
-                2 => {
-                    for (k, a) in acc.iter_mut().enumerate() {
-                        *a = if k % 2 == 0 {
-                            _mm256_add_ps(*a, add)
-                        } else {
-                            _mm256_mul_ps(*a, mul)
-                        };
-                    }
-                }
-                _ => acc[0] = _mm256_add_ps(acc[0], add),
+                let lanes: [[f32; $lanes]; CHAINS] =
+                    unsafe { core::mem::transmute::<[$V; CHAINS], _>(acc) };
+                lanes.iter().flatten().sum()
             }
+        };
+    }
+    chains!(
+        run_ymm,
+        "avx",
+        __m256,
+        8,
+        _mm256_set1_ps,
+        _mm256_add_ps,
+        _mm256_mul_ps
+    );
+    chains!(
+        run_zmm,
+        "avx512f",
+        __m512,
+        16,
+        _mm512_set1_ps,
+        _mm512_add_ps,
+        _mm512_mul_ps
+    );
+
+    /// Case `kind` (as for `chains!`) on `ymm` or, with `zmm`, on 512-bit vectors.
+    fn run(zmm: bool, kind: u8, steps: u64) -> f32 {
+        if zmm {
+            // SAFETY: `main` runs the zmm cases only where AVX-512F is detected.
+            unsafe { run_zmm(kind, steps) }
+        } else {
+            // SAFETY: `main` runs this module only where AVX is detected.
+            unsafe { run_ymm(kind, steps) }
         }
-        let lanes: [[f32; 8]; CHAINS] = unsafe { core::mem::transmute::<[__m256; CHAINS], _>(acc) };
-        lanes.iter().flatten().sum()
     }
 
     /// Nanoseconds per instruction of case `kind` (per step of the one chain for `latency`).
-    fn per_op(kind: u8) -> f64 {
+    fn per_op(zmm: bool, kind: u8) -> f64 {
         let ops = if kind == 3 { 1.0 } else { CHAINS as f64 };
         let mut steps = 1u64 << 16;
         // Grow the step count until a run takes about 50 ms.
         loop {
             let t = Instant::now();
-            // SAFETY: `main` runs this module only where AVX is detected.
-            black_box(unsafe { run(black_box(kind), steps) });
+            black_box(run(zmm, black_box(kind), steps));
             if t.elapsed().as_secs_f64() > 0.05 {
                 break;
             }
@@ -69,8 +108,7 @@ mod x86 {
         let mut best = f64::INFINITY;
         for _ in 0..9 {
             let t = Instant::now();
-            // SAFETY: as above.
-            black_box(unsafe { run(black_box(kind), steps) });
+            black_box(run(zmm, black_box(kind), steps));
             best = best.min(t.elapsed().as_secs_f64() * 1e9 / (steps as f64 * ops));
         }
         best
@@ -90,27 +128,43 @@ mod x86 {
             })
             .unwrap_or_else(|| "unknown".into());
         println!("CPU: {cpu}");
-        let add = per_op(0);
-        let mul = per_op(1);
-        let mixed = per_op(2);
-        let lat = per_op(3);
+        let zmm = std::is_x86_feature_detected!("avx512f");
         println!("| case | ns per instruction | instructions per ns |");
         println!("|---|---:|---:|");
-        for (name, t) in [
-            ("vaddps ymm, 12 chains", add),
-            ("vmulps ymm, 12 chains", mul),
-            ("vaddps and vmulps, 6 chains each", mixed),
-            ("vaddps ymm, one dependent chain (latency)", lat),
-        ] {
-            println!("| {name} | {t:.4} | {:.2} |", 1.0 / t);
+        let mut add = [f64::NAN; 2];
+        for (w, reg) in [(false, "ymm"), (true, "zmm")] {
+            if w && !zmm {
+                println!("| (no AVX-512F: no zmm cases) | | |");
+                continue;
+            }
+            add[w as usize] = per_op(w, 0);
+            for (name, t) in [
+                (format!("vaddps {reg}, 12 chains"), add[w as usize]),
+                (format!("vmulps {reg}, 12 chains"), per_op(w, 1)),
+                (
+                    format!("vaddps and vmulps {reg}, 6 chains each"),
+                    per_op(w, 2),
+                ),
+                (
+                    format!("vaddps {reg}, one dependent chain (latency)"),
+                    per_op(w, 3),
+                ),
+            ] {
+                println!("| {name} | {t:.4} | {:.2} |", 1.0 / t);
+            }
         }
         println!();
-        println!("floors from the addition rate (additions and subtractions per 8 samples):");
+        println!("floors from the addition rate (additions and subtractions per vector, as");
+        println!("counted in the AVX2 loops; the AVX-512 loops have the same per vector):");
         for (name, adds) in [("grid 2D", 10.0), ("grid 3D", 22.0)] {
-            println!(
-                "  {name}: {adds} per vector, {:.3} ns per sample",
-                adds * add / 8.0
+            print!(
+                "  {name}: {adds} per vector, {:.3} ns per sample on ymm",
+                adds * add[0] / 8.0
             );
+            if zmm {
+                print!(", {:.3} on zmm", adds * add[1] / 16.0);
+            }
+            println!();
         }
     }
 }
