@@ -306,6 +306,49 @@ grid_scratch! {
     4: 16, 256;
 }
 
+/// The terms of corner `C` at the vector of columns `v` that are the same for every sample
+/// of a run along the last axis: the corner's sum over the other axes (in 1D and 2D the
+/// signed x distance itself), and the sign mask of its last-axis distance.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn grid_corner_terms<L: Lane, const N: usize, const C: usize>(
+    words: &[u32],
+    sums: &[u32],
+    cols: usize,
+    v: usize,
+) -> (L, L::Bits) {
+    let zero = L::splat(0.0);
+    if C >= 1 << N {
+        return (zero, zero.to_bits());
+    }
+    let base = if N >= 3 {
+        L::from_bits(L::load_bits(&sums[C * cols + v..]))
+    } else {
+        L::from_bits(L::load_bits(&words[C * N * cols + v..]))
+    };
+    if N == 1 {
+        return (base, zero.to_bits());
+    }
+    (base, L::load_bits(&words[(C * N + N - 1) * cols + v..]))
+}
+
+/// The value of corner `c` (below `2^N`) of a sample whose last-axis distances are `f` and
+/// `f1`, from its [`grid_corner_terms`]: the sum plus the last axis' distance signed by
+/// its mask.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn grid_corner_value<L: Lane, const N: usize>(
+    c: usize,
+    (base, mask): (L, L::Bits),
+    (f, f1): (L, L),
+) -> L {
+    if N == 1 {
+        return base;
+    }
+    let d = if (c >> (N - 1)) & 1 == 0 { f } else { f1 };
+    base + d.flip(mask)
+}
+
 /// The value of corner `C` at the vector of columns `v` of a sample whose last-axis
 /// distances are `f` and `f1`: the corner's sum over the other axes (in 1D and 2D the
 /// signed x distance itself), plus the last axis' distance signed by its mask.
@@ -316,21 +359,12 @@ fn grid_corner<L: Lane, const N: usize, const C: usize>(
     sums: &[u32],
     cols: usize,
     v: usize,
-    (f, f1): (L, L),
+    last: (L, L),
 ) -> L {
     if C >= 1 << N {
         return L::splat(0.0);
     }
-    let base = if N >= 3 {
-        L::from_bits(L::load_bits(&sums[C * cols + v..]))
-    } else {
-        L::from_bits(L::load_bits(&words[C * N * cols + v..]))
-    };
-    if N == 1 {
-        return base;
-    }
-    let d = if (C >> (N - 1)) & 1 == 0 { f } else { f1 };
-    base + d.flip(L::load_bits(&words[(C * N + N - 1) * cols + v..]))
+    grid_corner_value::<L, N>(C, grid_corner_terms::<L, N, C>(words, sums, cols, v), last)
 }
 
 /// The noise at the vector of columns `v` of a sample whose last-axis distances are `last`
@@ -536,6 +570,12 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
     let lanes = L::LANES;
     let zero = L::splat(0.0);
     let block = <Dim<N> as GridScratch>::COLS;
+    // The values' loop order: on 512-bit lanes (AVX-512, 32 vector registers) column vector
+    // by column vector, each vector's corner terms held in registers along a run of the last
+    // axis; elsewhere sample row by sample row, the terms loaded per vector (with 16
+    // registers the terms spill: AVX2 2D 3.6 -> 5.1 instructions per sample, and slower).
+    // The same operations per sample either way, so the same bits.
+    let by_vector = G == 0 && lanes >= 16;
     let mut scratch = <Dim<N> as GridScratch>::words();
     let words = scratch.as_mut();
     let mut sum_scratch = <Dim<N> as GridScratch>::sums();
@@ -657,6 +697,41 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                             }
                         }
                     }
+                    if by_vector {
+                        // The values, column vector by column vector: a vector's corner
+                        // terms are loaded once for all the run's samples along the last
+                        // axis and held in registers, not loaded once per sample. (The
+                        // last, partial vector below.)
+                        let full = cols / lanes;
+                        // (`j` bounded by the block, so that no scratch load is checked.)
+                        for j in 0..(block / lanes).min(full) {
+                            let v = j * lanes;
+                            let terms =
+                                per_corner!(grid_corner_terms::<L, N>(words, sums, block, v));
+                            let sxv = L::load(&sx[v..]);
+                            for t in r0..r1 {
+                                let last = (L::splat(zf[t]), L::splat(zf1[t]));
+                                let mut s = [zero; N];
+                                s[0] = sxv;
+                                for k in 1..N.saturating_sub(1) {
+                                    s[k] = ax[k].s;
+                                }
+                                if N >= 2 {
+                                    s[N - 1] = L::splat(zs[t]);
+                                }
+                                let mut vals = [zero; MAX_CORNERS];
+                                for (c, (val, &tm)) in
+                                    vals.iter_mut().zip(&terms).enumerate().take(1 << N)
+                                {
+                                    *val = grid_corner_value::<L, N>(c, tm, last);
+                                }
+                                let n = kernel::interpolate::<L, N>(&s, vals);
+                                let a = ((t0 + t) * mid + m) * w + col0 + v;
+                                let d = &mut out[a..a + lanes];
+                                emit.emit(n, L::load(d)).store(d);
+                            }
+                        }
+                    }
                     for t in r0..r1 {
                         let last = (L::splat(zf[t]), L::splat(zf1[t]));
                         let mut s = [zero; N];
@@ -703,10 +778,13 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                         }
                         let full = cols / lanes;
                         let (body, dst) = out[base..base + cols].split_at_mut(full * lanes);
-                        // (`j` bounded by the block, so that no load below is checked.)
-                        for (j, d) in (0..block / lanes).zip(body.chunks_exact_mut(lanes)) {
-                            let n = grid_value::<L, N>(words, sums, &sx[..], j * lanes, last, s);
-                            emit.emit(n, L::load(d)).store(d);
+                        if !by_vector {
+                            // (`j` bounded by the block, so that no load below is checked.)
+                            for (j, d) in (0..block / lanes).zip(body.chunks_exact_mut(lanes)) {
+                                let n =
+                                    grid_value::<L, N>(words, sums, &sx[..], j * lanes, last, s);
+                                emit.emit(n, L::load(d)).store(d);
+                            }
                         }
                         if !dst.is_empty() {
                             let v = full * lanes;
