@@ -207,6 +207,14 @@ const ROW_CHUNK: usize = 64;
 /// lane width).
 const MAX_RUN: usize = 32;
 
+/// Samples of the last axis per pass of the column loop on 512-bit lanes (at most; a run
+/// of one lattice cell is split into passes of this many). A pass writes one line of each
+/// of its rows in turn; where the rows' stride is a multiple of 4 KiB (a 2D grid 1024 or
+/// 2048 wide, the z axis of a 3D grid) those lines share one L1 set, and 8 stay within
+/// the 12 ways of a Zen 5's. With whole runs (16 rows at step 1/16) a 1024-wide 2D grid
+/// took twice the row loop's time (`cargo bench --bench grid_widths`).
+const BY_VECTOR_ROWS: usize = 8;
+
 /// The scratch of the grid engine for one dimension: for every corner `c` of a sample's
 /// cell and every axis `k`, one word per column of a block, refreshed when the column's
 /// 2D cell changes. Word `k = 0` is the corner's signed x distance (`±f` or `±(f - 1)`, as
@@ -703,33 +711,38 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                         // axis and held in registers, not loaded once per sample. (The
                         // last, partial vector below.)
                         let full = cols / lanes;
-                        // (`j` bounded by the block, so that no scratch load is checked.)
-                        for j in 0..(block / lanes).min(full) {
-                            let v = j * lanes;
-                            let terms =
-                                per_corner!(grid_corner_terms::<L, N>(words, sums, block, v));
-                            let sxv = L::load(&sx[v..]);
-                            for t in r0..r1 {
-                                let last = (L::splat(zf[t]), L::splat(zf1[t]));
-                                let mut s = [zero; N];
-                                s[0] = sxv;
-                                for k in 1..N.saturating_sub(1) {
-                                    s[k] = ax[k].s;
+                        let mut ta = r0;
+                        while ta < r1 {
+                            let tb = (ta + BY_VECTOR_ROWS).min(r1);
+                            // (`j` bounded by the block, so that no scratch load is checked.)
+                            for j in 0..(block / lanes).min(full) {
+                                let v = j * lanes;
+                                let terms =
+                                    per_corner!(grid_corner_terms::<L, N>(words, sums, block, v));
+                                let sxv = L::load(&sx[v..]);
+                                for t in ta..tb {
+                                    let last = (L::splat(zf[t]), L::splat(zf1[t]));
+                                    let mut s = [zero; N];
+                                    s[0] = sxv;
+                                    for k in 1..N.saturating_sub(1) {
+                                        s[k] = ax[k].s;
+                                    }
+                                    if N >= 2 {
+                                        s[N - 1] = L::splat(zs[t]);
+                                    }
+                                    let mut vals = [zero; MAX_CORNERS];
+                                    for (c, (val, &tm)) in
+                                        vals.iter_mut().zip(&terms).enumerate().take(1 << N)
+                                    {
+                                        *val = grid_corner_value::<L, N>(c, tm, last);
+                                    }
+                                    let n = kernel::interpolate::<L, N>(&s, vals);
+                                    let a = ((t0 + t) * mid + m) * w + col0 + v;
+                                    let d = &mut out[a..a + lanes];
+                                    emit.emit(n, L::load(d)).store(d);
                                 }
-                                if N >= 2 {
-                                    s[N - 1] = L::splat(zs[t]);
-                                }
-                                let mut vals = [zero; MAX_CORNERS];
-                                for (c, (val, &tm)) in
-                                    vals.iter_mut().zip(&terms).enumerate().take(1 << N)
-                                {
-                                    *val = grid_corner_value::<L, N>(c, tm, last);
-                                }
-                                let n = kernel::interpolate::<L, N>(&s, vals);
-                                let a = ((t0 + t) * mid + m) * w + col0 + v;
-                                let d = &mut out[a..a + lanes];
-                                emit.emit(n, L::load(d)).store(d);
                             }
+                            ta = tb;
                         }
                     }
                     for t in r0..r1 {
