@@ -93,6 +93,10 @@ const CASES: &[&str] = &[
     // `compare` bench's `loop Fractal::evalN` rows), 3 octaves of lacunarity 2 as in the fBm grids.
     "2D scalar fBm 3 octaves",
     "3D scalar fBm 3 octaves",
+    // The scalar functions in a plain loop over points (`compare`'s `loop noiseN` rows):
+    // what the compiler makes of the loop (on x86 it vectorizes it), per point.
+    "2D scalar loop",
+    "3D scalar loop",
 ];
 
 macro_rules! lanes {
@@ -136,6 +140,20 @@ fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> u
             _ => mnoise::fill4_with(h, &x[..N], &y[..N], &z[..N], &w[..N], &mut out[..N]),
         }
         .unwrap();
+        return N;
+    }
+    if case.ends_with(" scalar loop") {
+        // (One loop per dimension, written as `compare` writes it.)
+        let o = &mut out[..N];
+        if dim == 2 {
+            for i in 0..o.len() {
+                o[i] = mnoise::noise2(x[i], y[i]);
+            }
+        } else {
+            for i in 0..o.len() {
+                o[i] = mnoise::noise3(x[i], y[i], z[i]);
+            }
+        }
         return N;
     }
     if case.ends_with(" scalar fBm 3 octaves") {

@@ -212,7 +212,7 @@ const MAX_RUN: usize = 32;
 /// of its rows in turn; where the rows' stride is a multiple of 4 KiB (a 2D grid 1024 or
 /// 2048 wide, the z axis of a 3D grid) those lines share one L1 set, and 8 stay within
 /// the 12 ways of a Zen 5's. With whole runs (16 rows at step 1/16) a 1024-wide 2D grid
-/// took twice the row loop's time (`cargo bench --bench grid_widths`).
+/// took twice the row loop's time (measured with the code of `benches/grid_widths.rs`).
 const BY_VECTOR_ROWS: usize = 8;
 
 /// The scratch of the grid engine for one dimension: for every corner `c` of a sample's
