@@ -579,7 +579,7 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
     let zero = L::splat(0.0);
     let block = <Dim<N> as GridScratch>::COLS;
     // The values' loop order: on 512-bit lanes (AVX-512, 32 vector registers) column vector
-    // by column vector, each vector's corner terms held in registers along a run of the last
+    // by column vector, each vector's corner terms held in registers along a pass of the last
     // axis; elsewhere sample row by sample row, the terms loaded per vector (with 16
     // registers the terms spill: AVX2 2D 3.6 -> 5.1 instructions per sample, and slower).
     // The same operations per sample either way, so the same bits.
@@ -707,9 +707,9 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                     }
                     if by_vector {
                         // The values, column vector by column vector: a vector's corner
-                        // terms are loaded once for all the run's samples along the last
-                        // axis and held in registers, not loaded once per sample. (The
-                        // last, partial vector below.)
+                        // terms are loaded once per pass of up to `BY_VECTOR_ROWS` of the
+                        // run's samples along the last axis and held in registers, not
+                        // loaded once per sample. (The last, partial vector below.)
                         let full = cols / lanes;
                         let mut ta = r0;
                         while ta < r1 {
