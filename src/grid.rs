@@ -340,39 +340,25 @@ fn grid_corner_terms<L: Lane, const N: usize, const C: usize>(
     (base, L::load_bits(&words[(C * N + N - 1) * cols + v..]))
 }
 
-/// The value of corner `c` (below `2^N`) of a sample whose last-axis distances are `f` and
-/// `f1`, from its [`grid_corner_terms`]: the sum plus the last axis' distance signed by
-/// its mask.
+/// The values of the corners (below `2^N`) of a sample whose last-axis distances are `f`
+/// and `f1`, from their [`grid_corner_terms`]: each corner's sum plus the last axis'
+/// distance signed by its mask.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn grid_corner_value<L: Lane, const N: usize>(
-    c: usize,
-    (base, mask): (L, L::Bits),
+fn grid_corner_values<L: Lane, const N: usize>(
+    terms: &[(L, L::Bits); MAX_CORNERS],
     (f, f1): (L, L),
-) -> L {
-    if N == 1 {
-        return base;
+) -> [L; MAX_CORNERS] {
+    let mut vals = [L::splat(0.0); MAX_CORNERS];
+    for (c, (val, &(base, mask))) in vals.iter_mut().zip(terms).enumerate().take(1 << N) {
+        *val = if N == 1 {
+            base
+        } else {
+            let d = if (c >> (N - 1)) & 1 == 0 { f } else { f1 };
+            base + d.flip(mask)
+        };
     }
-    let d = if (c >> (N - 1)) & 1 == 0 { f } else { f1 };
-    base + d.flip(mask)
-}
-
-/// The value of corner `C` at the vector of columns `v` of a sample whose last-axis
-/// distances are `f` and `f1`: the corner's sum over the other axes (in 1D and 2D the
-/// signed x distance itself), plus the last axis' distance signed by its mask.
-#[cfg_attr(not(debug_assertions), inline(always))]
-#[cfg_attr(debug_assertions, inline)]
-fn grid_corner<L: Lane, const N: usize, const C: usize>(
-    words: &[u32],
-    sums: &[u32],
-    cols: usize,
-    v: usize,
-    last: (L, L),
-) -> L {
-    if C >= 1 << N {
-        return L::splat(0.0);
-    }
-    grid_corner_value::<L, N>(C, grid_corner_terms::<L, N, C>(words, sums, cols, v), last)
+    vals
 }
 
 /// The noise at the vector of columns `v` of a sample whose last-axis distances are `last`
@@ -392,7 +378,10 @@ where
 {
     let block = <Dim<N> as GridScratch>::COLS;
     s[0] = L::load(&sx[v..]);
-    let vals = per_corner!(grid_corner::<L, N>(words, sums, block, v, last));
+    let vals = grid_corner_values::<L, N>(
+        &per_corner!(grid_corner_terms::<L, N>(words, sums, block, v)),
+        last,
+    );
     kernel::interpolate::<L, N>(&s, vals)
 }
 
@@ -489,7 +478,10 @@ where
     let block = <Dim<N> as GridScratch>::COLS;
     s[0] = L::load(&sx[v..]);
     ds[0] = L::load(&dsx[v..]);
-    let vals = per_corner!(grid_corner::<L, N>(words, sums, block, v, last));
+    let vals = grid_corner_values::<L, N>(
+        &per_corner!(grid_corner_terms::<L, N>(words, sums, block, v)),
+        last,
+    );
     let x = (L::load(&fx[v..]), L::load(&f1x[v..]));
     let mut g = [[L::splat(0.0); MAX_CORNERS]; N];
     for (k, gk) in g.iter_mut().enumerate() {
@@ -705,6 +697,17 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                             }
                         }
                     }
+                    // Sample `t`'s last-axis distances and its fades but x's.
+                    let sample = |t: usize| {
+                        let mut s = [zero; N];
+                        for k in 1..N.saturating_sub(1) {
+                            s[k] = ax[k].s;
+                        }
+                        if N >= 2 {
+                            s[N - 1] = L::splat(zs[t]);
+                        }
+                        ((L::splat(zf[t]), L::splat(zf1[t])), s)
+                    };
                     if by_vector {
                         // The values, column vector by column vector: a vector's corner
                         // terms are loaded once per pass of up to `BY_VECTOR_ROWS` of the
@@ -721,21 +724,9 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                                     per_corner!(grid_corner_terms::<L, N>(words, sums, block, v));
                                 let sxv = L::load(&sx[v..]);
                                 for t in ta..tb {
-                                    let last = (L::splat(zf[t]), L::splat(zf1[t]));
-                                    let mut s = [zero; N];
+                                    let (last, mut s) = sample(t);
                                     s[0] = sxv;
-                                    for k in 1..N.saturating_sub(1) {
-                                        s[k] = ax[k].s;
-                                    }
-                                    if N >= 2 {
-                                        s[N - 1] = L::splat(zs[t]);
-                                    }
-                                    let mut vals = [zero; MAX_CORNERS];
-                                    for (c, (val, &tm)) in
-                                        vals.iter_mut().zip(&terms).enumerate().take(1 << N)
-                                    {
-                                        *val = grid_corner_value::<L, N>(c, tm, last);
-                                    }
+                                    let vals = grid_corner_values::<L, N>(&terms, last);
                                     let n = kernel::interpolate::<L, N>(&s, vals);
                                     let a = ((t0 + t) * mid + m) * w + col0 + v;
                                     let d = &mut out[a..a + lanes];
@@ -746,14 +737,7 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                         }
                     }
                     for t in r0..r1 {
-                        let last = (L::splat(zf[t]), L::splat(zf1[t]));
-                        let mut s = [zero; N];
-                        for k in 1..N.saturating_sub(1) {
-                            s[k] = ax[k].s;
-                        }
-                        if N >= 2 {
-                            s[N - 1] = L::splat(zs[t]);
-                        }
+                        let (last, s) = sample(t);
                         let base = ((t0 + t) * mid + m) * w + col0;
                         if G > 0 {
                             // With the gradient: `emit_d` of the values and gradients.
