@@ -287,6 +287,9 @@ impl Isa for Avx2 {
     type D3 = Pair<F8>;
     type D4 = F8;
     type Grid = F8;
+    type W1 = Self::V1;
+    type W2 = Self::V2;
+    type W3 = Self::V3;
 }
 
 impl Dispatched for Avx2 {

@@ -45,6 +45,7 @@ use core::arch::x86_64::{
     _mm512_srl_epi32, _mm512_storeu_epi32, _mm512_storeu_ps, _mm512_sub_ps, _mm512_xor_si512,
 };
 use core::marker::PhantomData;
+use core::sync::atomic::{AtomicU8, Ordering};
 use core::ops::{Add, Div, Mul, Sub};
 
 use crate::lane::{Dispatched, HashLanes, Isa, Job, Lane, Pair, SIGN};
@@ -283,12 +284,48 @@ impl HashLanes<F16<Vbmi>> for H16 {
     }
 }
 
+/// How many vectors side by side the VBMI batch fills take, as set by [`set_vectors`]:
+/// 0 for the choice per CPU, else 2 or 4 (for benchmarks, and for tests on any CPU).
+static VECTORS: AtomicU8 = AtomicU8::new(0);
+
+/// Sets [`VECTORS`]: 0 (the choice per CPU), 2 or 4.
+#[inline]
+pub(crate) fn set_vectors(n: u8) {
+    VECTORS.store(n, Ordering::Relaxed);
+}
+
+/// Whether the value batch fills of 1 to 3 dimensions on the VBMI lanes take four vectors
+/// side by side (`W1..W3`) instead of two (`V1..V3`): on AMD's Zen 5 and later, unless
+/// [`set_vectors`] fixed the number. The Zen 5 runs a 512-bit operation in one pass, and the kernel's chains (the
+/// floor, the fade, the hash steps, the interpolations) leave its pipes idle with two: four
+/// were 1.12x to 1.39x faster there in every 1D-3D workload of `compare` (two unchanged
+/// 4D rows level), four in 4D slower (spills), and with a gradient slower (more live state).
+/// On the Zen 4 (two passes per 512-bit operation) four were mixed (faster in 2D on 4096
+/// points and in 3D, slower on 1M points in 2D and in the 3D fBm), and the Xeon chose two;
+/// both keep two.
+#[inline]
+pub(crate) fn wide() -> bool {
+    match VECTORS.load(Ordering::Relaxed) {
+        0 => crate::cpu::amd_zen5_or_later(),
+        n => n == 4,
+    }
+}
+
+/// The `wide` of an instruction set that has no wider batch lanes.
+#[cfg_attr(target_feature = "avx512f", allow(dead_code))]
+#[inline(always)]
+fn never() -> bool {
+    false
+}
+
 /// Defines an AVX-512 instruction set: its lanes are those of a `-C target-cpu=x86-64-v4`
 /// build (two vectors side by side in the batch fills, one for the 4D fills with a gradient
-/// and for the grids; see the native choice in `dispatch.rs`), on `F16<$kind>`; its one entry
-/// point, compiled for `$features`; and its dispatch, behind `$detect`.
+/// and for the grids; see the native choice in `dispatch.rs`), on `F16<$kind>`, and `$wide`
+/// for the value batch fills of 1D to 3D where `$wide_fn()` says so; its one entry point,
+/// compiled for `$features`; and its dispatch, behind `$detect`.
 macro_rules! avx512_isa {
-    ($(#[$doc:meta])* $isa:ident, $kind:ident, $entry:ident, $detect:path, $features:literal) => {
+    ($(#[$doc:meta])* $isa:ident, $kind:ident, $entry:ident, $detect:path, $features:literal,
+        wide: $wide:ty, $wide_fn:path) => {
         $(#[$doc])*
         pub(crate) enum $isa {}
 
@@ -302,6 +339,13 @@ macro_rules! avx512_isa {
             type D3 = Pair<F16<$kind>>;
             type D4 = F16<$kind>;
             type Grid = F16<$kind>;
+            type W1 = $wide;
+            type W2 = $wide;
+            type W3 = $wide;
+            #[inline(always)]
+            fn wide_batches() -> bool {
+                $wide_fn()
+            }
         }
 
         impl Dispatched for $isa {
@@ -343,7 +387,10 @@ dispatch_cfg! {
     avx512: {
         avx512_isa!(
             /// AVX-512F, the hash in `f32` lanes: for x86-64 builds without AVX-512.
-            Avx512, Float, entry_f, crate::cpu::avx512f, "avx512f"
+            Avx512, Float, entry_f, crate::cpu::avx512f, "avx512f",
+            // (Two only: a Zen 5 has VBMI, so it reaches these lanes only under
+            // `limit_dispatch`, and four would compile every 1D-3D batch fill again.)
+            wide: Pair<F16<Float>>, never
         );
     } else {}
 }
@@ -351,7 +398,8 @@ dispatch_cfg! {
 avx512_isa!(
     /// AVX-512 with VBMI, the hash from a register table ([`H16`]): for x86-64 builds
     /// without VBMI (also `x86-64-v4`, which has AVX-512F but not VBMI).
-    Avx512Vbmi, Vbmi, entry_vbmi, crate::cpu::avx512vbmi, "avx512f,avx512bw,avx512vbmi"
+    Avx512Vbmi, Vbmi, entry_vbmi, crate::cpu::avx512vbmi, "avx512f,avx512bw,avx512vbmi",
+    wide: Pair<Pair<F16<Vbmi>>>, wide
 );
 
 #[cfg(test)]

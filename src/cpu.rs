@@ -11,12 +11,13 @@
 use core::sync::atomic::{AtomicU8, Ordering};
 
 /// Bits of [`STATE`]: detection ran; AVX2 usable; AVX-512F usable; AVX-512F, BW and VBMI
-/// usable; the vendor is AMD.
+/// usable; the vendor is AMD; an AMD CPU of family 26 (Zen 5) or later.
 const CHECKED: u8 = 1;
 const AVX2: u8 = 2;
 const AVX512F: u8 = 4;
 const AVX512VBMI: u8 = 8;
 const AMD: u8 = 16;
+const AMD_ZEN5: u8 = 32;
 
 /// 0: not checked yet; else `CHECKED` and the usable features.
 static STATE: AtomicU8 = AtomicU8::new(0);
@@ -60,6 +61,15 @@ pub(crate) fn amd() -> bool {
     features() & AMD != 0
 }
 
+/// Whether the CPU is AMD's of family 26 (`0x1A`, Zen 5) or later: the first AMD cores
+/// that run a 512-bit operation in one pass (Zen 4 takes two), where the AVX-512 batch
+/// fills were measured faster with four vectors side by side (`avx512.rs`).
+#[cfg_attr(not(any(test, not(target_feature = "avx512vbmi"))), allow(dead_code))]
+#[inline]
+pub(crate) fn amd_zen5_or_later() -> bool {
+    features() & AMD_ZEN5 != 0
+}
+
 /// CPUID and XGETBV: the CPU has the instructions, and the operating system saves their
 /// registers (OSXSAVE, and XCR0 with the SSE and AVX state bits; for AVX-512 also the
 /// opmask, ZMM_Hi256 and Hi16_ZMM bits).
@@ -78,6 +88,11 @@ fn detect() -> u8 {
         return vendor;
     }
     let l1 = unsafe { __cpuid(1) };
+    // The family: the base family (EAX bits 8-11), plus the extended family (bits 20-27)
+    // where the base is 15 (as AMD's and Intel's manuals define it).
+    let base = (l1.eax >> 8) & 0xF;
+    let family = if base == 0xF { base + ((l1.eax >> 20) & 0xFF) } else { base };
+    let vendor = if vendor == AMD && family >= 0x1A { vendor | AMD_ZEN5 } else { vendor };
     let (osxsave, avx) = (l1.ecx & (1 << 27) != 0, l1.ecx & (1 << 28) != 0);
     if !(osxsave && avx) {
         return vendor;
@@ -132,6 +147,19 @@ mod tests {
                 .find(|l| l.starts_with("vendor_id"))
                 .is_some_and(|l| l.ends_with("AuthenticAMD"));
             assert_eq!(super::amd(), amd, "vendor from CPUID and /proc/cpuinfo differ");
+            // The family likewise ("cpu family : 26" on a Zen 5).
+            let family: Option<u32> = info
+                .lines()
+                .find(|l| l.starts_with("cpu family"))
+                .and_then(|l| l.split(':').nth(1))
+                .and_then(|v| v.trim().parse().ok());
+            if let Some(family) = family {
+                assert_eq!(
+                    super::amd_zen5_or_later(),
+                    amd && family >= 26,
+                    "family from CPUID and /proc/cpuinfo differ"
+                );
+            }
         }
     }
 }

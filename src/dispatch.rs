@@ -61,6 +61,9 @@ mod native {
         type D3 = Pair<Widest>;
         type D4 = Widest;
         type Grid = Widest;
+        type W1 = Self::V1;
+        type W2 = Self::V2;
+        type W3 = Self::V3;
     }
 }
 
@@ -76,6 +79,9 @@ impl Isa for Native {
     type D3 = Widest;
     type D4 = Widest;
     type Grid = Widest;
+    type W1 = Self::V1;
+    type W2 = Self::V2;
+    type W3 = Self::V3;
 }
 
 /// Where the fills run: the build's own lanes, or lanes chosen at run time.
@@ -125,6 +131,53 @@ static LIMIT: AtomicU8 = AtomicU8::new(Dispatch::Avx512Vbmi as u8);
 pub fn limit_dispatch(max: Dispatch) -> Dispatch {
     LIMIT.store(max as u8, Ordering::Relaxed);
     dispatch()
+}
+
+/// Sets how many 16-lane vectors side by side the value batch fills of one to three
+/// dimensions (`fill1..3`, their seeded and `Fractal` forms) evaluate on the AVX-512 VBMI
+/// path ([`Dispatch::Avx512Vbmi`]), for every later fill, in every thread: `0` for the
+/// choice per CPU (the default: four on AMD's Zen 5 and later, where four were measured
+/// faster, two elsewhere), `1` to `3` for two, `4` or more for four. As with
+/// [`limit_dispatch`], the values do not change, only the speed: a benchmark or a test can
+/// run both on one machine. Returns how many that path takes from now on on this CPU: 2
+/// where it is not reached at all (no AVX-512 VBMI, or a build that does not dispatch to
+/// it). The other paths' widths are fixed ([`Dispatch::Avx512`]: two).
+///
+/// ```
+/// assert_eq!(mnoise::set_avx512_vectors(1), 2);
+/// let n = mnoise::set_avx512_vectors(4); // 4 where this CPU has the VBMI path
+/// assert!(n == 2 || n == 4);
+/// mnoise::set_avx512_vectors(0); // the default: chosen per CPU
+/// ```
+#[inline]
+pub fn set_avx512_vectors(n: usize) -> usize {
+    let n = match n {
+        0 => 0,
+        1..=3 => 2,
+        _ => 4,
+    };
+    if four_vectors(n) && Avx512Vbmi::available() {
+        4
+    } else {
+        2
+    }
+}
+
+dispatch_cfg! {
+    vbmi: {
+        /// Sets the VBMI path's vectors side by side (0, 2 or 4); whether it takes four.
+        #[inline]
+        fn four_vectors(n: u8) -> bool {
+            crate::avx512::set_vectors(n);
+            crate::avx512::wide()
+        }
+    } else {
+        /// No AVX-512 VBMI path to dispatch to in this build.
+        #[inline]
+        fn four_vectors(_: u8) -> bool {
+            false
+        }
+    }
 }
 
 /// Where the fills run now: the most capable path that this build can dispatch to, that

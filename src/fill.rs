@@ -201,6 +201,8 @@ pub(crate) fn fill_points<L: Lane, const N: usize, const G: usize>(
     grads: &mut [&mut [f32]; G],
     field: &impl PointField<L, N, G>,
 ) {
+    // The tail's buffers hold one vector (a build error, not a short buffer, otherwise).
+    const { assert!(L::LANES <= MAX_LANES) };
     let w = L::LANES;
     let n = out.len();
     let mut i = 0;
@@ -316,7 +318,13 @@ impl<I: Batch<N, G>, P: Points<N, G>, const N: usize, const G: usize> Job<I>
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn run(mut self) {
-        self.points
-            .run::<<I as Batch<N, G>>::L>(self.inputs, self.out, &mut self.grads);
+        // (Where `W` is `L`, both arms are one instance.)
+        if <I as Batch<N, G>>::wide() {
+            self.points
+                .run::<<I as Batch<N, G>>::W>(self.inputs, self.out, &mut self.grads);
+        } else {
+            self.points
+                .run::<<I as Batch<N, G>>::L>(self.inputs, self.out, &mut self.grads);
+        }
     }
 }

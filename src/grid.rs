@@ -505,6 +505,7 @@ fn axis_terms<L: Lane, const N: usize>(
     ds: &mut [f32],
     i: &mut [f32],
 ) {
+    const { assert!(L::LANES <= MAX_LANES) };
     let lanes = L::LANES;
     let mut v = 0;
     while v < xs.len() {
@@ -556,6 +557,8 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
 ) where
     Dim<N>: GridScratch,
 {
+    // The partial vectors' copies hold one vector (a build error, not a short buffer).
+    const { assert!(L::LANES <= MAX_LANES) };
     if size.contains(&0) {
         return;
     }

@@ -13,8 +13,17 @@ use wide::{f32x4, f32x8, f32x16, u32x4, u32x8, u32x16};
 
 /// The sign bit of a binary32.
 pub(crate) const SIGN: u32 = 0x8000_0000;
-/// The most lanes any `Lane` type has (the size of scratch buffers for one vector).
-pub(crate) const MAX_LANES: usize = 32;
+dispatch_cfg! {
+    vbmi: {
+        /// The most lanes any `Lane` type has (the size of scratch buffers for one vector):
+        /// four AVX-512 vectors side by side (`avx512.rs`).
+        pub(crate) const MAX_LANES: usize = 64;
+    } else {
+        /// The most lanes any `Lane` type has (the size of scratch buffers for one vector):
+        /// two 16-lane vectors side by side.
+        pub(crate) const MAX_LANES: usize = 32;
+    }
+}
 /// The lattice index is taken from the coordinate clamped to +-2^24 (docs/SPEC.md section 1).
 pub(crate) const CLAMP: f32 = 16_777_216.0;
 
@@ -750,24 +759,45 @@ pub(crate) trait Isa {
     type D4: Lane;
     /// The lanes of the value grid fills (one vector).
     type Grid: Lane;
+    /// The value batch lanes of 1 to 3 dimensions on CPUs that run more vectors side by
+    /// side faster ([`wide_batches`](Self::wide_batches)); instruction sets without such a
+    /// choice name `V1..V3` again, so that nothing is compiled twice.
+    type W1: Lane;
+    type W2: Lane;
+    type W3: Lane;
+    /// Whether the value batch fills of 1 to 3 dimensions run on `W1..W3` on this CPU (a
+    /// run-time answer; `false` where the `W` lanes are the `V` lanes).
+    #[inline(always)]
+    fn wide_batches() -> bool {
+        false
+    }
 }
 
 /// The batch lanes of an instruction set for dimension `N` with `G` extra outputs (`0`: a
 /// value fill; `N`: a fill with a gradient).
 pub(crate) trait Batch<const N: usize, const G: usize> {
     type L: Lane;
+    /// The lanes used instead of `L` where [`Isa::wide_batches`] (else `L` again).
+    type W: Lane;
+    /// [`Isa::wide_batches`].
+    fn wide() -> bool;
 }
 
 macro_rules! batch {
-    ($($n:literal, $g:literal => $t:ident;)*) => {$(
+    ($($n:literal, $g:literal => $t:ident, $w:ident;)*) => {$(
         impl<I: Isa> Batch<$n, $g> for I {
             type L = I::$t;
+            type W = I::$w;
+            #[inline(always)]
+            fn wide() -> bool {
+                I::wide_batches()
+            }
         }
     )*};
 }
 batch! {
-    1, 0 => V1; 2, 0 => V2; 3, 0 => V3; 4, 0 => V4;
-    1, 1 => D1; 2, 2 => D2; 3, 3 => D3; 4, 4 => D4;
+    1, 0 => V1, W1; 2, 0 => V2, W2; 3, 0 => V3, W3; 4, 0 => V4, V4;
+    1, 1 => D1, D1; 2, 2 => D2, D2; 3, 3 => D3, D3; 4, 4 => D4, D4;
 }
 
 /// An instruction set the fills may be dispatched to at run time: its lane module

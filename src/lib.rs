@@ -240,7 +240,7 @@ pub use fill::{HashSource, LengthMismatch};
 pub use fractal::{DEFAULT_LACUNARITY, Fractal, FractalKind, MAX_OCTAVES};
 pub use grid::{Grid, GridMismatch};
 
-pub use dispatch::{Dispatch, dispatch, limit_dispatch};
+pub use dispatch::{Dispatch, dispatch, limit_dispatch, set_avx512_vectors};
 pub use hash::PERIOD;
 pub use modified::{Lanes, ModifiedNoise};
 #[cfg(feature = "rayon")]

@@ -6,7 +6,8 @@
 //! One test function, because the cap is global (`limit_dispatch`); this file is its own
 //! test binary. `MNOISE_REQUIRE_DISPATCH=build|avx2|avx512|avx512vbmi` (set by CI to the CPU's best)
 //! makes the test fail if that path could not be run, so that it cannot pass by testing
-//! only the build's own lanes.
+//! only the build's own lanes. The AVX-512 VBMI path runs twice, with two vectors side by
+//! side and with four (`set_avx512_vectors`), whichever the CPU takes by default.
 
 mod common;
 use common::fractal::{eval_d, scalar};
@@ -154,6 +155,7 @@ const ALL: [Dispatch; 4] = [
 #[test]
 fn every_dispatch_path_gives_the_same_bits() {
     let mut ran = Vec::new();
+    let mut four = Vec::new();
     for cap in ALL {
         let now = mnoise::limit_dispatch(cap);
         assert!(now <= cap, "limit {cap:?} but the fills run on {now:?}");
@@ -165,13 +167,25 @@ fn every_dispatch_path_gives_the_same_bits() {
         if now != Dispatch::Build {
             assert_eq!(HashSource::default(), HashSource::Compute);
         }
-        let mut rng = Rng(0xD15 + now as u64);
-        noise_fills(&mut rng);
-        fractal_fills(&mut rng, now);
+        // The VBMI path with two vectors side by side and with four (whichever the CPU
+        // takes by default, the other forced), both tested on any CPU that has it.
+        let vbmi = now == Dispatch::Avx512Vbmi;
+        for vectors in if vbmi { &[2, 4][..] } else { &[0][..] } {
+            if vbmi {
+                assert_eq!(mnoise::set_avx512_vectors(*vectors), *vectors);
+            }
+            let mut rng = Rng(0xD15 + now as u64);
+            noise_fills(&mut rng);
+            fractal_fills(&mut rng, now);
+        }
+        assert!(mnoise::set_avx512_vectors(0) >= 2);
         ran.push(now);
+        if vbmi {
+            four.push(now);
+        }
     }
     mnoise::limit_dispatch(Dispatch::Avx512Vbmi);
-    eprintln!("dispatch paths tested: {ran:?}");
+    eprintln!("dispatch paths tested: {ran:?}, with two and four vectors: {four:?}");
     if let Ok(need) = std::env::var("MNOISE_REQUIRE_DISPATCH") {
         let need = match need.as_str() {
             "build" => Dispatch::Build,

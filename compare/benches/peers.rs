@@ -135,6 +135,23 @@ fn mnoise_rows<'a>(
     ]
 }
 
+/// Where this CPU's VBMI batch fills take four vectors side by side (`set_avx512_vectors`),
+/// the `mnoise` row again with two, timed in the same rounds: the gain of the four.
+fn two_vectors_row<'a>(
+    workload: &str,
+    api: &'static str,
+    mut f: impl FnMut(&mut [f32]) + 'a,
+) -> Option<Pending<'a>> {
+    let four = mnoise::set_avx512_vectors(0) == 4;
+    four.then(|| {
+        bench(workload, "mnoise (2 vectors)", api, None, move |o: &mut [f32]| {
+            mnoise::set_avx512_vectors(2);
+            f(o);
+            mnoise::set_avx512_vectors(0);
+        })
+    })
+}
+
 /// Times the queued implementations of one workload round-robin: RUNS rounds, each running
 /// every implementation once (repeating its fill for at least MIN_RUN_NS) in an order
 /// shuffled per round, best round per implementation. Interleaving makes a slow phase of a
@@ -721,6 +738,11 @@ pub fn main() {
             } else {
                 mnoise_rows(&w, "Fractal::fill2", None, move |o| fr.fill2(xs, ys, o).unwrap())
             });
+            pend.extend(if oct == 1 {
+                two_vectors_row(&w, "fill2", move |o| mnoise::fill2(xs, ys, o).unwrap())
+            } else {
+                two_vectors_row(&w, "Fractal::fill2", move |o| fr.fill2(xs, ys, o).unwrap())
+            });
             if oct == 1 {
                 for (name, api, h) in [
                     ("mnoise (compute hash)", "fill2_with(Compute, ..)", mnoise::HashSource::Compute),
@@ -794,6 +816,11 @@ pub fn main() {
                 mnoise_rows(&w, "fill3", None, move |o| mnoise::fill3(xs, ys, zs, o).unwrap())
             } else {
                 mnoise_rows(&w, "Fractal::fill3", None, move |o| fr.fill3(xs, ys, zs, o).unwrap())
+            });
+            pend.extend(if oct == 1 {
+                two_vectors_row(&w, "fill3", move |o| mnoise::fill3(xs, ys, zs, o).unwrap())
+            } else {
+                two_vectors_row(&w, "Fractal::fill3", move |o| fr.fill3(xs, ys, zs, o).unwrap())
             });
             if oct == 1 {
                 for (name, api, h) in [
@@ -950,10 +977,11 @@ pub fn main() {
         .unwrap_or_else(|| "unknown".into());
     println!("CPU: {cpu}; RUSTFLAGS at build time: {:?}", option_env!("RUSTFLAGS").unwrap_or(""));
     println!(
-        "quick-noise StaticArch = {}, runtime-detected = {}; mnoise fills: {:?} (build lanes {build}); \"mnoise (AVX-512F cap)\", \"mnoise (AVX2 cap)\": the same fill with limit_dispatch(Avx512), limit_dispatch(Avx2)",
+        "quick-noise StaticArch = {}, runtime-detected = {}; mnoise fills: {:?}, {} vectors side by side on AVX-512 VBMI in 1D-3D (build lanes {build}); \"mnoise (AVX-512F cap)\", \"mnoise (AVX2 cap)\": the same fill with limit_dispatch(Avx512), limit_dispatch(Avx2); \"mnoise (2 vectors)\": with set_avx512_vectors(2)",
         qn_static(),
         qn_detected(),
         mnoise::dispatch(),
+        mnoise::set_avx512_vectors(0),
     );
     println!("best of {RUNS} rounds, each running every implementation of a workload once; ratio = peer ns / mnoise ns (>1: mnoise faster); in the `sources` workloads, ns / the first row's ns\n");
     println!("| workload | implementation | API | ns/sample | ratio | checksum (run 1) | 9 runs same | max abs at lattice pts |");
