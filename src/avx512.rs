@@ -296,13 +296,14 @@ pub(crate) fn set_vectors(n: u8) {
 
 /// Whether the value batch fills of 1 to 3 dimensions on the VBMI lanes take four vectors
 /// side by side (`W1..W3`) instead of two (`V1..V3`): on AMD's Zen 5 and later, unless
-/// [`set_vectors`] fixed the number. The Zen 5 runs a 512-bit operation in one pass, and the kernel's chains (the
-/// floor, the fade, the hash steps, the interpolations) leave its pipes idle with two: four
-/// were 1.12x to 1.39x faster there in every 1D-3D workload of `compare` (two unchanged
-/// 4D rows level), four in 4D slower (spills), and with a gradient slower (more live state).
-/// On the Zen 4 (two passes per 512-bit operation) four were mixed (faster in 2D on 4096
-/// points and in 3D, slower on 1M points in 2D and in the 3D fBm), and the Xeon chose two;
-/// both keep two.
+/// [`set_vectors`] fixed the number. The Zen 5 runs a 512-bit operation in one pass, and
+/// with two vectors the kernel's chains (the floor, the fade, the hash steps, the
+/// interpolations) leave its pipes idle: `compare`'s `mnoise (2 vectors)` row, eight runs,
+/// took 1.14x to 1.42x the four's time in 2D and 3D and 1.15x to 1.35x in the fBm but one
+/// slow run (docs/performance-zen5.md). Four were slower in 4D (spills) and with a gradient
+/// (more live state), so those keep two, as do the other CPUs: on the Zen 4 (two passes per
+/// 512-bit operation) four were mixed (faster in 2D on 4096 points and in 3D, slower on 1M
+/// points in 2D and in the 3D fBm), and the Xeon chose two.
 #[inline]
 pub(crate) fn wide() -> bool {
     match VECTORS.load(Ordering::Relaxed) {

@@ -28,11 +28,12 @@ pub(crate) enum Native {}
 /// overlap (on one vector the kernel is latency-bound). The widths were chosen by timing
 /// one, two and four vectors with the peer comparison, x86-64-v3, edited by hand; no
 /// committed command reproduces that comparison, so its figures are not kept here.
-/// 1D and 2D: four vectors with AVX (two with SSE2 or AVX-512); 3D: four vectors with
-/// SSE2 (two with AVX or AVX-512), and two with a gradient everywhere: on four, SSE2's 16
-/// registers spill (`fill3_d` on SSE2, `cargo bench --no-default-features --bench
-/// instructions`: 472.3 instructions per sample on four `f32x8`, 180.6 on two, 174.8 on
-/// one; `cargo bench --no-default-features --bench fills -- fill3_d`, 1M points, three
+/// (The dispatched lanes choose their own: `avx2.rs`, `avx512.rs`, whose VBMI lanes take
+/// four in 1D to 3D on a Zen 5.) 1D and 2D: four vectors with AVX (two with SSE2 or
+/// AVX-512); 3D: four vectors with SSE2 (two with AVX or AVX-512), and two with a gradient
+/// everywhere: on four, SSE2's 16 registers spill (`fill3_d` on SSE2, `cargo bench
+/// --no-default-features --bench instructions`: 472.3 instructions per sample on four
+/// `f32x8`, 180.6 on two, 174.8 on one; `cargo bench --no-default-features --bench fills -- fill3_d`, 1M points, three
 /// runs alternated on a Zen 4: 25.0 to 32.3 ms on four, 18.4 to 20.1 on two, 19.2 to 19.3
 /// on one); 4D (not measured separately): two vectors everywhere,
 /// and one with a gradient: on two, LLVM keeps the 4D state in memory (`fill4_d` on AVX2:
