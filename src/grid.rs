@@ -860,7 +860,7 @@ fn refresh_with<L: Lane, S: kernel::Strategy, const N: usize>(
             if v >= cols {
                 break;
             }
-            let h = S::corners::<L, 2>(&[L::load(&ix[v..]), L::splat(y as f32)]);
+            let h = S::corners::<L, 2>(&[L::load(&ix[v..]), L::splat(y as f32)], None);
             let (f, f1) = (L::load(&fx[v..]), L::load(&f1x[v..]));
             // The slab's corners: corner `c` of the 2D cell is corner `4j + c`.
             for (c, &h) in h.iter().enumerate().take(4) {

@@ -83,9 +83,11 @@ pub(crate) fn axis_r<L: Lane>(c: L, dims: usize) -> (Axis<L>, L) {
     let (f, l) = c.fraction_and_floor();
     let f1 = f - L::splat(1.0);
     let s = ((f * f) * f) * ((f * ((f * L::splat(6.0)) - L::splat(15.0))) + L::splat(10.0));
-    // Euclidean `l mod 61`, exact: `q` is the rounded quotient (off by at most 0.033
-    // before rounding, as |l/61| < 2^18.1), so `r = l - 61q` is exact and in -61..=60.
-    let q = (l * L::splat(INV61)).round_small();
+    // Euclidean `l mod 61`, exact: `q` is the rounded quotient of `n`, a value within 1
+    // of `l` (`Lane::near_floor`: `l`, or the clamped `c` where that is ready sooner), off
+    // by at most 0.033 before rounding (|n/61| < 2^18.1), so `n - 61q` lies in
+    // -31.5..=31.5 and `r = l - 61q` is exact (integers below 2^24) and in -33..=32.
+    let q = (c.near_floor(l) * L::splat(INV61)).round_small();
     let r = l - q * L::splat(61.0);
     let i = r.add61_if_negative(dims);
     (Axis { f, f1, s, i }, r)
@@ -99,6 +101,10 @@ fn wrap61<L: Lane>(v: L) -> L {
     v - L::select_ge(v, L::splat(61.0), L::splat(61.0), L::splat(0.0))
 }
 
+/// Where [`Strategy::corners`]' indices are the kernel's: the coordinates, and the seed's
+/// offsets if any.
+pub(crate) type At<'a, L, const N: usize> = Option<(&'a [L; N], Option<&'a [u32; 4]>)>;
+
 /// How the corner hashes of a cell are obtained.
 ///
 /// (`pub` in this private module, like [`Lane`], so that `Lane::noise_kernel` can name it;
@@ -110,8 +116,11 @@ pub trait Strategy {
 
     /// The hashes of the `2^N` corners of the cell with lattice indices `i` (each in
     /// `0..=60`; in `-61..=60` where [`signed_index`](Self::signed_index)). Corner `c` has
-    /// offset `(c >> k) & 1` on axis `k`.
-    fn corners<L: Lane, const N: usize>(i: &[L; N]) -> [L::Bits; MAX_CORNERS];
+    /// offset `(c >> k) & 1` on axis `k`. `at`: where `i` are the kernel's indices (signed
+    /// ones in `-33..=32`: [`axis_r`], [`shift`]), the coordinates they are of and the
+    /// seed's offsets they are shifted by, for [`HashLanes::index_at`] and
+    /// [`HashLanes::first`]; `None` for other indices (a grid's).
+    fn corners<L: Lane, const N: usize>(i: &[L; N], at: At<'_, L, N>) -> [L::Bits; MAX_CORNERS];
 
     /// Whether [`corners`](Self::corners) takes the indices before the Euclidean fix-up
     /// (in `-61..=60`, [`axis_r`]) instead of [`Axis::i`]: where the hash domain's steps
@@ -135,17 +144,26 @@ impl Strategy for Compute {
 
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
-    fn corners<L: Lane, const N: usize>(i: &[L; N]) -> [L::Bits; MAX_CORNERS] {
+    fn corners<L: Lane, const N: usize>(i: &[L; N], at: At<'_, L, N>) -> [L::Bits; MAX_CORNERS] {
         // Each corner's chain on its own, innermost (last axis) first; the corner is a
         // const parameter, so the code is straight-line and the chain prefixes that corners
-        // share are computed once (common subexpressions of pure arithmetic).
+        // share are computed once (common subexpressions of pure arithmetic). `first`: the
+        // indices are the kernel's, so a chain of two or more may start with `first`.
         #[cfg_attr(not(debug_assertions), inline(always))]
         #[cfg_attr(debug_assertions, inline)]
-        fn chain<L: Lane, const N: usize, const C: usize>(i: &[L::Hash; N]) -> L::Bits {
+        fn chain<L: Lane, const N: usize, const C: usize>(
+            i: &[L::Hash; N],
+            first: bool,
+        ) -> L::Bits {
             let mut h = L::Hash::zero();
             if C < 1 << N {
                 for k in (0..N).rev() {
-                    h = L::Hash::step(i[k], ((C >> k) & 1) as u32, h);
+                    let o = ((C >> k) & 1) as u32;
+                    h = if first && N > 1 && k == N - 1 {
+                        L::Hash::first(i[k], o)
+                    } else {
+                        L::Hash::step(i[k], o, h)
+                    };
                 }
             }
             h.bits()
@@ -153,9 +171,12 @@ impl Strategy for Compute {
         // The indices in the lanes' hash domain (plain loop, as in `cell`).
         let mut ix = [L::Hash::zero(); N];
         for k in 0..N {
-            ix[k] = L::Hash::index(i[k]);
+            ix[k] = match at {
+                Some((x, off)) => L::Hash::index_at(i[k], x[k], off.map(|o| o[k])),
+                None => L::Hash::index(i[k]),
+            };
         }
-        per_corner!(chain::<L, N>(&ix))
+        per_corner!(chain::<L, N>(&ix, at.is_some()))
     }
 }
 
@@ -168,7 +189,8 @@ impl Strategy for Table {
 
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
-    fn corners<L: Lane, const N: usize>(i: &[L; N]) -> [L::Bits; MAX_CORNERS] {
+    fn corners<L: Lane, const N: usize>(i: &[L; N], at: At<'_, L, N>) -> [L::Bits; MAX_CORNERS] {
+        let _ = at;
         let row0 = i[0] * L::splat(PERIOD as f32);
         let mut out = [L::splat(0.0).to_bits(); MAX_CORNERS];
         if N == 1 {
@@ -250,12 +272,18 @@ fn lerp<L: Lane>(t: L, a: L, b: L) -> L {
 }
 
 /// The lattice index `i` shifted by a seed's offset `o` (`0..61`): `(i + o) mod 61`
-/// (docs/SPEC.md section 6). A signed index ([`Strategy::signed_index`], `-61..=60`) stays
-/// one, congruent to that: `i + o` lies in `-61..=120`, and 61 comes off from 61 up.
+/// (docs/SPEC.md section 6). A signed index ([`Strategy::signed_index`], the kernel's
+/// `-33..=32`, [`axis_r`]) stays one in that range, congruent to that: `i + o` lies in
+/// `-33..=92`, and 61 comes off from 33 up.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn shift<L: Lane>(i: L, o: u32) -> L {
-    wrap61(i + L::splat(o as f32))
+fn shift<L: Lane, S: Strategy>(i: L, o: u32) -> L {
+    let v = i + L::splat(o as f32);
+    if S::signed_index::<L>() {
+        v - L::select_ge(v, L::splat(33.0), L::splat(61.0), L::splat(0.0))
+    } else {
+        wrap61(v)
+    }
 }
 
 /// The offsets as the kernel takes them: `None` for a seed without offsets (seed 0), so
@@ -287,10 +315,10 @@ fn cell<L: Lane, S: Strategy, const N: usize>(
     }
     if let Some(off) = off {
         for k in 0..N {
-            idx[k] = shift(idx[k], off[k]);
+            idx[k] = shift::<L, S>(idx[k], off[k]);
         }
     }
-    (ax, S::corners::<L, N>(&idx))
+    (ax, S::corners::<L, N>(&idx, Some((&p, off))))
 }
 
 /// Modified noise of dimension `N` at the point `p`, lane by lane, with the lattice
@@ -466,8 +494,35 @@ pub(crate) fn interpolate_carry<L: Lane, const N: usize, const D: bool>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lane::CLAMP;
+    use crate::lane::{CLAMP, HashLanes, Int16Hash};
     use wide::{f32x4, f32x8};
+
+    /// A seed's shift keeps every index congruent, and a signed one in the kernel's
+    /// `-33..=32` (which `HashLanes::first` needs), an unsigned one in `0..=60`.
+    #[test]
+    fn shift_every_index_and_offset() {
+        fn check<L: Lane, S: Strategy>(lo: i32, hi: i32, get: impl Fn(L) -> f32) {
+            for i in lo..=hi {
+                for o in 0..61u32 {
+                    let v = get(shift::<L, S>(L::splat(i as f32), o));
+                    let want = (i + o as i32).rem_euclid(61);
+                    assert_eq!((v as i32).rem_euclid(61), want, "shift({i}, {o})");
+                    if S::signed_index::<L>() {
+                        assert!((-33.0..=32.0).contains(&v), "signed shift({i}, {o}) = {v}");
+                    } else {
+                        assert!((0.0..=60.0).contains(&v), "shift({i}, {o}) = {v}");
+                    }
+                }
+            }
+        }
+        // The indices each form takes: the kernel's signed ones, or the Euclidean ones.
+        let range = |s: bool| if s { (-33, 32) } else { (0, 60) };
+        let (lo, hi) = range(Compute::signed_index::<f32>());
+        check::<f32, Compute>(lo, hi, |v| v);
+        check::<f32, Table>(0, 60, |v| v);
+        let (lo, hi) = range(Compute::signed_index::<f32x8>());
+        check::<f32x8, Compute>(lo, hi, |v| v.to_array()[7]);
+    }
 
     #[test]
     fn wrap61_every_input() {
@@ -485,8 +540,29 @@ mod tests {
         l.rem_euclid(61) as f32
     }
 
+    /// The scalar signed index before the fix-up: congruent to the index, in -33..=32
+    /// (which `HashLanes::first` needs), and the same from `Int16Hash::index_at`.
+    fn check_signed_index(c: f32, want: f32) {
+        let (_, r) = axis_r(c, 2);
+        assert!((-33.0..=32.0).contains(&r), "signed index of {c:e}: {r}");
+        assert_eq!(
+            (r as i64).rem_euclid(61) as f32,
+            want,
+            "signed index of {c:e}"
+        );
+        let (at, of_r) = (Int16Hash::index_at(r, c, None), Int16Hash::index(r));
+        assert_eq!(at.bits(), of_r.bits(), "Int16Hash::index_at({c:e})");
+        // Shifted by every seed offset, as the kernel shifts `r`.
+        for o in [1, 7, 32, 33, 60] {
+            let s = shift::<f32, Compute>(r, o);
+            let at = Int16Hash::index_at(s, c, Some(o)).bits() as u16 as i16;
+            assert_eq!(f32::from(at), s, "Int16Hash::index_at({c:e}, {o})");
+        }
+    }
+
     fn check_index(c: f32) {
         let want = index_ref(c);
+        check_signed_index(c, want);
         // The scalar lane's two forms of the last step (x86: 1D/2D and 3D/4D).
         for dims in [2, 3] {
             let i = axis(c, dims).i;
@@ -505,8 +581,9 @@ mod tests {
     #[test]
     fn lattice_index_mod61() {
         for l in -20_000..=20_000 {
-            check_index(l as f32);
-            check_index(l as f32 + 0.5);
+            for frac in [0.0f32, 0.25, 0.5, 0.75, 1.0 - f32::EPSILON / 2.0] {
+                check_index(l as f32 + frac);
+            }
         }
         let mut k = -(CLAMP as i64) / 61 - 1;
         while k * 61 <= CLAMP as i64 + 61 {
@@ -539,6 +616,29 @@ mod tests {
             for lane in axis(f32x8::splat(c), 3).i.to_array() {
                 assert!((0.0..=60.0).contains(&lane), "x8 index of {c} is {lane}");
             }
+        }
+    }
+
+    /// The signed index near every multiple of 61 up to `+-2^24`, and near every point
+    /// halfway between two (where the quotient's rounding turns, so where the index has its
+    /// ends), with fractions where the spacing has them: the scalar lane's index (whose
+    /// quotient is taken from the clamped coordinate, not from its floor). Slow in debug
+    /// builds, so run with the exhaustive tests: `cargo test --release -- --ignored`.
+    #[test]
+    #[ignore = "slow in debug: run with --release --ignored"]
+    fn signed_index_every_multiple() {
+        let mut k = -(CLAMP as i64) / 61 - 1;
+        while k * 61 <= CLAMP as i64 + 61 {
+            for d in [-32, -31, -30, -29, -1, 0, 1, 29, 30, 31, 32] {
+                let l = k * 61 + d;
+                if l.abs() <= CLAMP as i64 {
+                    for frac in [0.0f32, 0.25, 0.5, 0.75, 1.0 - f32::EPSILON / 2.0] {
+                        let c = l as f32 + frac;
+                        check_signed_index(c, index_ref(c));
+                    }
+                }
+            }
+            k += 1;
         }
     }
 }

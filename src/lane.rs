@@ -108,6 +108,16 @@ pub trait Lane:
         let l = fl.clamp_nan_high(Self::splat(-CLAMP), Self::splat(CLAMP));
         (self - fl, l)
     }
+    /// A value within 1 of `l = floor(clamp(self))` (the second term of
+    /// [`fraction_and_floor`](Self::fraction_and_floor), given as `l`), finite and within
+    /// `+-CLAMP`, from which the kernel takes its lattice index's quotient by 61 (`axis_r`):
+    /// `l` itself by default. A lane type whose `fraction_and_floor` clamps before it
+    /// floors gives the clamped coordinate, which is ready before `l` is, so that the
+    /// quotient is computed beside the floor instead of after it.
+    #[inline(always)]
+    fn near_floor(self, l: Self) -> Self {
+        l
+    }
     /// `x` rounded to the nearest integer, ties to even, for `|x| < 2^22` (the kernel's
     /// quotients): `(x + 1.5 * 2^23) - 1.5 * 2^23` by default, exact there; a lane type
     /// with a rounding instruction may use it (the same integer; a zero result may be -0,
@@ -156,9 +166,28 @@ pub trait HashLanes<L: Lane>: Copy {
     fn index(i: L) -> Self;
     /// The start of a chain (a hash of 0).
     fn zero() -> Self;
-    /// One chain step, `P(i + o + h)`, for an index `i` from [`index`](Self::index), a
-    /// corner offset `o` in `{0, 1}` and a previous hash `h` (in `0..=60`).
+    /// One chain step, `P(i + o + h)`, for an index `i` from [`index`](Self::index) or
+    /// [`index_at`](Self::index_at), a corner offset `o` in `{0, 1}` and a previous hash
+    /// `h` (in `0..=60`, or from [`first`](Self::first)).
     fn step(i: Self, o: u32, h: Self) -> Self;
+    /// The kernel's index `i` of the axis at coordinate `x`, shifted by a seed's lattice
+    /// offset `o` where there is one (`i` is the shifted index; a signed one lies in
+    /// `-33..=32`: `kernel::axis_r`, `kernel::shift`): `index(i)` by default. A domain may
+    /// compute the same index mod 61, in the same range, from `x` and `o` by a shorter
+    /// route (the scalar lane's [`Int16Hash`]: from the integer floor, beside the float one).
+    #[inline(always)]
+    fn index_at(i: L, x: L, o: Option<u32>) -> Self {
+        let _ = (x, o);
+        Self::index(i)
+    }
+    /// The first step of a chain of two or more from indices of [`index_at`](Self::index_at),
+    /// `P(i + o)`, to be given only to [`step`](Self::step) as its `h`: a domain may reduce
+    /// it only partly (congruent mod 61, in a range its `step` takes). `step(i, o, zero())`
+    /// by default.
+    #[inline(always)]
+    fn first(i: Self, o: u32) -> Self {
+        Self::step(i, o, Self::zero())
+    }
     /// The hash as bits whose low six bits hold it (the kernel reads the gradient signs
     /// from bits 0 to 3).
     fn bits(self) -> L::Bits;
@@ -282,6 +311,40 @@ impl HashLanes<f32> for Int16Hash {
         let q = ((u32::from(vv) * u32::from(MOD61_MUL)) >> (16 + MOD61_SHIFT)) as u16;
         Int16Hash(vv - q * 61)
     }
+    /// With SSE2: the kernel's `r = l - 61q` in 16-bit wrapping arithmetic, from the
+    /// integer floor of `fraction_and_floor` (the same code, [`clamped_floor`], so computed
+    /// once) and the low bits of the quotient's rounding sum `c/61 + 1.5 * 2^23` (`axis_r`
+    /// rounds the same sum), both exact: `r` is small, so its low 16 bits are `r`, as
+    /// [`index`](HashLanes::index) gives. A seed's offset as `kernel::shift` does it
+    /// (61 off from 33 up). In a loop of `noise2` the float route (`r`, then `r + 1.5 *
+    /// 2^23`) was four dependent operations after the float floor.
+    #[cfg(target_feature = "sse2")]
+    #[inline(always)]
+    fn index_at(i: f32, x: f32, o: Option<u32>) -> Self {
+        let _ = i;
+        let (c, l) = clamped_floor(x);
+        let q = ((c * INV61) + ROUND).to_bits() as u16;
+        let r = (l as u16).wrapping_sub(q.wrapping_mul(61));
+        Int16Hash(match o {
+            // `r + o` in -33..=92 (`o <= 60`), as a 16-bit two's complement.
+            Some(o) => {
+                let v = r.wrapping_add(o as u16);
+                v.wrapping_sub(if (v as i16) >= 33 { 61 } else { 0 })
+            }
+            None => r,
+        })
+    }
+    /// `v*v` reduced only by `64 = 3 (mod 61)`: `(vv & 63) + 3 * (vv >> 6)`, a shift, a
+    /// mask and additions where the exact reduction has two multiplies. For `|v| = |i + o|
+    /// <= 33` (`index_at`'s `-33..=32`) `vv <= 1089` and the result is at most 111, so the
+    /// next step's `v` lies in `-33..=144` and its square (`<= 20736`) is exact in 16 bits,
+    /// where [`MOD61_MUL`]'s reduction is exact (unit test `int16_hash_first_step`).
+    #[inline(always)]
+    fn first(i: Self, o: u32) -> Self {
+        let v = i.0.wrapping_add(o as u16);
+        let vv = v.wrapping_mul(v);
+        Int16Hash((vv & 63) + 3 * (vv >> 6))
+    }
     #[inline(always)]
     fn bits(self) -> u32 {
         u32::from(self.0)
@@ -302,9 +365,51 @@ impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
         Pair(L::Hash::step(i.0, o, h.0), L::Hash::step(i.1, o, h.1))
     }
     #[inline(always)]
+    fn index_at(i: Pair<L>, x: Pair<L>, o: Option<u32>) -> Self {
+        Pair(
+            L::Hash::index_at(i.0, x.0, o),
+            L::Hash::index_at(i.1, x.1, o),
+        )
+    }
+    #[inline(always)]
+    fn first(i: Self, o: u32) -> Self {
+        Pair(L::Hash::first(i.0, o), L::Hash::first(i.1, o))
+    }
+    #[inline(always)]
     fn bits(self) -> (L::Bits, L::Bits) {
         (self.0.bits(), self.1.bits())
     }
+}
+
+/// `c`, the coordinate `x` clamped to `+-CLAMP` (NaN to `CLAMP`), and `floor(c)` as an
+/// integer, by truncation through `i32`: the parts of the scalar lane's
+/// [`fraction_and_floor`](Lane::fraction_and_floor), in one place so that its other users
+/// ([`near_floor`](Lane::near_floor), [`Int16Hash::index_at`]) compute them once with it.
+#[cfg(any(
+    all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2"
+    ),
+    target_arch = "aarch64"
+))]
+#[inline(always)]
+fn clamped_floor(x: f32) -> (f32, i32) {
+    // The clamp written out here (not `clamp_nan_high`), since the conversion's soundness
+    // rests on it: a NaN fails `<=` and becomes `CLAMP`.
+    let c = if x <= CLAMP { x } else { CLAMP };
+    let c = if c >= -CLAMP { c } else { -CLAMP };
+    // SAFETY: `c` is finite and in `-2^24..=2^24` (the two lines above), so its
+    // truncation is representable in an `i32`, which is all `to_int_unchecked` asks.
+    // (`c as i32` saturates, which SSE2 cannot do in a vector: in a loop of `noise2`
+    // LLVM made it four scalar conversions, each with two compares and selects.
+    // aarch64's conversion saturates by itself, so `as i32` is one instruction there.)
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    #[allow(unsafe_code)]
+    let t = unsafe { c.to_int_unchecked::<i32>() };
+    #[cfg(target_arch = "aarch64")]
+    let t = c as i32;
+    // `t - 1` where `t > c`; `|t| <= 2^24`, so neither this nor the conversions round.
+    (c, t - i32::from(t as f32 > c))
 }
 
 impl Lane for f32 {
@@ -413,26 +518,25 @@ impl Lane for f32 {
     ))]
     #[inline(always)]
     fn fraction_and_floor(self) -> (Self, Self) {
-        // The clamp written out here (not `clamp_nan_high`), since the conversion's
-        // soundness rests on it: a NaN fails `<=` and becomes `CLAMP`.
-        let c = if self <= CLAMP { self } else { CLAMP };
-        let c = if c >= -CLAMP { c } else { -CLAMP };
-        // SAFETY: `c` is finite and in `-2^24..=2^24` (the two lines above), so its
-        // truncation is representable in an `i32`, which is all `to_int_unchecked` asks.
-        // (`c as i32` saturates, which SSE2 cannot do in a vector: in a loop of `noise2`
-        // LLVM made it four scalar conversions, each with two compares and selects.
-        // aarch64's conversion saturates by itself, so `as i32` is one instruction there.)
-        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-        #[allow(unsafe_code)]
-        let t = unsafe { c.to_int_unchecked::<i32>() };
-        #[cfg(target_arch = "aarch64")]
-        let t = c as i32;
-        // `t - 1` where `t > c`; `|t| <= 2^24`, so neither this nor the conversions round.
-        let l = (t - i32::from(t as f32 > c)) as f32;
+        let (c, l) = clamped_floor(self);
+        let l = l as f32;
         // `self - self`: `+0`, or NaN for a non-finite `self` (not foldable in IEEE).
         #[allow(clippy::eq_op)]
         let zero_or_nan = self - self;
         ((c - l) + zero_or_nan, l)
+    }
+    /// The clamped coordinate `c` of [`fraction_and_floor`](Lane::fraction_and_floor)
+    /// (the same code, so one computation of it after inlining): `l <= c < l + 1`.
+    #[cfg(any(
+        all(
+            any(target_arch = "x86", target_arch = "x86_64"),
+            target_feature = "sse2"
+        ),
+        target_arch = "aarch64"
+    ))]
+    #[inline(always)]
+    fn near_floor(self, _l: Self) -> Self {
+        clamped_floor(self).0
     }
     #[inline(always)]
     fn select_lt(a: Self, b: Self, t: Self, f: Self) -> Self {
@@ -1142,6 +1246,29 @@ mod tests {
                     let want = crate::hash::perm(r.rem_euclid(61) as u32 + o + h.unwrap_or(0));
                     let got = Int16Hash::step(i, o, hx).bits();
                     assert_eq!(got, want, "r {r}, o {o}, h {h:?}");
+                }
+            }
+        }
+    }
+
+    /// [`Int16Hash::first`] on every index `index_at` can give (`-33..=32`), then every
+    /// step after it on every such index: each equals the reference chain of the indices
+    /// mod 61, as `first` does nothing but leave the reduction to that step.
+    #[test]
+    fn int16_hash_first_step() {
+        for r in -33..=32i32 {
+            let i = Int16Hash::index(r as f32);
+            for o in 0..=1u32 {
+                let h = Int16Hash::first(i, o);
+                let ph = crate::hash::perm(r.rem_euclid(61) as u32 + o);
+                assert!(h.bits() <= 111, "first({r}, {o}) = {}", h.bits());
+                assert_eq!(h.bits() % 61, ph, "first({r}, {o})");
+                for s in -33..=32i32 {
+                    for o2 in 0..=1u32 {
+                        let got = Int16Hash::step(Int16Hash::index(s as f32), o2, h).bits();
+                        let want = crate::hash::perm(s.rem_euclid(61) as u32 + o2 + ph);
+                        assert_eq!(got, want, "step({s}, {o2}, first({r}, {o}))");
+                    }
                 }
             }
         }
