@@ -157,13 +157,15 @@ impl Strategy for Compute {
         ) -> L::Bits {
             let mut h = L::Hash::zero();
             if C < 1 << N {
-                for k in (0..N).rev() {
-                    let o = ((C >> k) & 1) as u32;
-                    h = if first && N > 1 && k == N - 1 {
-                        L::Hash::first(i[k], o)
-                    } else {
-                        L::Hash::step(i[k], o, h)
-                    };
+                // The last axis' step, then the others' (the loop of one step less).
+                let o = ((C >> (N - 1)) & 1) as u32;
+                h = if first && N > 1 {
+                    L::Hash::first(i[N - 1], o)
+                } else {
+                    L::Hash::step(i[N - 1], o, h)
+                };
+                for k in (0..N - 1).rev() {
+                    h = L::Hash::step(i[k], ((C >> k) & 1) as u32, h);
                 }
             }
             h.bits()
