@@ -276,16 +276,14 @@ fn lerp<L: Lane>(t: L, a: L, b: L) -> L {
 /// The lattice index `i` shifted by a seed's offset `o` (`0..61`): `(i + o) mod 61`
 /// (docs/SPEC.md section 6). A signed index ([`Strategy::signed_index`], the kernel's
 /// `-33..=32`, [`axis_r`]) stays one in that range, congruent to that: `i + o` lies in
-/// `-33..=92`, and 61 comes off from 33 up.
+/// `-33..=92`, and 61 comes off from 33 up (from 61 up for a Euclidean one, as [`wrap61`]).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn shift<L: Lane, S: Strategy>(i: L, o: u32) -> L {
+    // `wrap61`'s form, with the signed index's threshold.
+    let from = if S::signed_index::<L>() { 33.0 } else { 61.0 };
     let v = i + L::splat(o as f32);
-    if S::signed_index::<L>() {
-        v - L::select_ge(v, L::splat(33.0), L::splat(61.0), L::splat(0.0))
-    } else {
-        wrap61(v)
-    }
+    v - L::select_ge(v, L::splat(from), L::splat(61.0), L::splat(0.0))
 }
 
 /// The offsets as the kernel takes them: `None` for a seed without offsets (seed 0), so
