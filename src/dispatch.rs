@@ -17,7 +17,11 @@
 use core::sync::atomic::{AtomicU8, Ordering};
 
 use crate::fill::HashSource;
-#[cfg(any(target_arch = "x86_64", target_arch = "x86"))]
+#[cfg(any(
+    target_arch = "x86_64",
+    target_arch = "x86",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
 use crate::lane::Pair;
 use crate::lane::{Dispatched, Isa, Job, Widest};
 
@@ -68,8 +72,37 @@ mod native {
     }
 }
 
-/// Targets without x86 vectors keep one vector (their lanes are arrays, or unmeasured).
-#[cfg(not(any(target_arch = "x86_64", target_arch = "x86")))]
+/// wasm32 with simd128: vectors side by side, as on x86, so that two `f32x4` vectors hash
+/// in the eight `u16` lanes of one (`U16Hash`) and the chains of independent vectors
+/// overlap. The widths were chosen by timing one, two and four vectors under node's V8
+/// (`cargo bench --bench wall`, wasm32-wasip1 with simd128, on an AMD Zen 5; builds edited
+/// by hand; README, "In the browser"): four in 1D and 2D (two took 1.1x their time), two
+/// in 3D (four about 1.5x), one in 4D (two 1.2x: the 4D state of two vectors does not fit
+/// the sixteen vector registers of x86-64); the fills with a gradient and the grids keep
+/// one (not timed).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+impl Isa for Native {
+    type V1 = Pair<Pair<Widest>>;
+    type V2 = Pair<Pair<Widest>>;
+    type V3 = Pair<Widest>;
+    type V4 = Widest;
+    type D1 = Widest;
+    type D2 = Widest;
+    type D3 = Widest;
+    type D4 = Widest;
+    type Grid = Widest;
+    type W1 = Self::V1;
+    type W2 = Self::V2;
+    type W3 = Self::V3;
+}
+
+/// The other targets without x86 vectors keep one vector (their lanes are arrays, or
+/// untimed: aarch64).
+#[cfg(not(any(
+    target_arch = "x86_64",
+    target_arch = "x86",
+    all(target_arch = "wasm32", target_feature = "simd128")
+)))]
 impl Isa for Native {
     type V1 = Widest;
     type V2 = Widest;
@@ -276,15 +309,20 @@ pub(crate) fn run<J: Job<Native> + Job<Avx2> + Job<Avx512> + Job<Avx512Vbmi>>(jo
 /// dimension, the faster one in the `sources` workloads of the peer comparison (`cd compare
 /// && cargo bench`; README, "Lookup vs compute"). Build lanes: [`HashSource::DEFAULT`],
 /// but on aarch64 per dimension, from the instruction counts of `python3
-/// benches/count_qemu.py` (no aarch64 CPU to time on; README, "Lookup vs compute").
+/// benches/count_qemu.py` (no aarch64 CPU to time on; README, "Lookup vs compute"), and
+/// on wasm32 with simd128 per dimension, from `cargo bench --bench wall` under node.
 /// The values do not depend on it.
 #[inline]
 pub(crate) fn auto_source(dim: usize) -> HashSource {
     use HashSource::{Compute as C, Table as T};
     /// The build's lanes: NEON's compute executes fewer instructions in 1D and 4D, its
-    /// table in 2D and 3D; elsewhere one source for every dimension.
+    /// table in 2D and 3D; on wasm32 with simd128 the table is faster in 1D to 3D, the
+    /// compute in 4D (1.4x: `cargo bench --bench wall` under node); elsewhere one source
+    /// for every dimension.
     const BUILD: [HashSource; 4] = if cfg!(target_arch = "aarch64") {
         [C, T, T, C]
+    } else if cfg!(all(target_arch = "wasm32", target_feature = "simd128")) {
+        [T, T, T, C]
     } else {
         [HashSource::DEFAULT; 4]
     };
