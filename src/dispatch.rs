@@ -20,7 +20,8 @@ use crate::fill::HashSource;
 #[cfg(any(
     target_arch = "x86_64",
     target_arch = "x86",
-    all(target_arch = "wasm32", target_feature = "simd128")
+    all(target_arch = "wasm32", target_feature = "simd128"),
+    all(target_arch = "aarch64", target_feature = "neon")
 ))]
 use crate::lane::Pair;
 use crate::lane::{Dispatched, Isa, Job, Widest};
@@ -72,51 +73,56 @@ mod native {
     }
 }
 
-/// wasm32 with simd128: vectors side by side, as on x86, so that two `f32x4` vectors hash
-/// in the eight `u16` lanes of one (`U16Hash`) and the chains of independent vectors
-/// overlap. The widths were chosen by timing one, two and four vectors under node's V8
-/// (`cargo bench --bench wall`, wasm32-wasip1 with simd128, on an AMD Zen 5; builds edited
-/// by hand; README, "In the browser"): four in 1D and 2D (two took 1.1x their time), two
-/// in 3D (four about 1.5x), one in 4D (two 1.2x: the 4D state of two vectors does not fit
-/// the sixteen vector registers of x86-64); the fills with a gradient and the grids keep
-/// one (not timed).
-#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-impl Isa for Native {
-    type V1 = Pair<Pair<Widest>>;
-    type V2 = Pair<Pair<Widest>>;
-    type V3 = Pair<Widest>;
-    type V4 = Widest;
-    type D1 = Widest;
-    type D2 = Widest;
-    type D3 = Widest;
-    type D4 = Widest;
-    type Grid = Widest;
-    type W1 = Self::V1;
-    type W2 = Self::V2;
-    type W3 = Self::V3;
+/// The build's lanes on targets without x86 vectors: the value fills' (`V1..V4`, which the
+/// fractal fills take too) as given, one vector for the fills with a gradient and the
+/// grids (not measured with more).
+#[cfg(not(any(target_arch = "x86_64", target_arch = "x86")))]
+macro_rules! native_isa {
+    ($v1:ty, $v2:ty, $v3:ty, $v4:ty) => {
+        impl Isa for Native {
+            type V1 = $v1;
+            type V2 = $v2;
+            type V3 = $v3;
+            type V4 = $v4;
+            type D1 = Widest;
+            type D2 = Widest;
+            type D3 = Widest;
+            type D4 = Widest;
+            type Grid = Widest;
+            type W1 = Self::V1;
+            type W2 = Self::V2;
+            type W3 = Self::V3;
+        }
+    };
 }
 
-/// The other targets without x86 vectors keep one vector (their lanes are arrays, or
-/// untimed: aarch64).
+// wasm32 with simd128: vectors side by side, as on x86, so that two `f32x4` vectors hash in
+// the eight `u16` lanes of one (`U16Hash`) and the chains of independent vectors overlap.
+// The widths were chosen by timing one, two and four vectors under node's V8 (`cargo bench
+// --bench wall`, wasm32-wasip1 with simd128, on an AMD Zen 5; builds edited by hand;
+// README, "In the browser"): four in 1D and 2D (two took 1.1x their time), two in 3D (four
+// about 1.5x), one in 4D (two 1.2x: the 4D state of two vectors does not fit the sixteen
+// vector registers of x86-64).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+native_isa!(Pair<Pair<Widest>>, Pair<Pair<Widest>>, Pair<Widest>, Widest);
+
+// aarch64 NEON: the same, the widths chosen by instructions per sample under qemu-user (no
+// aarch64 CPU to time on; `python3 benches/count_qemu.py`, builds edited by hand; README,
+// "Lookup vs compute"): with the compute, one / two / four vectors took 14.6 / 10.7 / 10.3
+// in 1D, 35.9 / 28.6 / 30.6 in 2D, 79.1 / 63.1 / 78.8 in 3D, 177.9 / 143.1 / 161.5 in 4D
+// (32 registers hold more than x86's 16, so two vectors fit in 4D too).
+#[cfg(all(target_arch = "aarch64", target_feature = "neon"))]
+native_isa!(Pair<Pair<Widest>>, Pair<Widest>, Pair<Widest>, Pair<Widest>);
+
+// The other targets keep one vector: their lanes are arrays (thumbv7em, wasm without
+// simd128), or not measured.
 #[cfg(not(any(
     target_arch = "x86_64",
     target_arch = "x86",
-    all(target_arch = "wasm32", target_feature = "simd128")
+    all(target_arch = "wasm32", target_feature = "simd128"),
+    all(target_arch = "aarch64", target_feature = "neon")
 )))]
-impl Isa for Native {
-    type V1 = Widest;
-    type V2 = Widest;
-    type V3 = Widest;
-    type V4 = Widest;
-    type D1 = Widest;
-    type D2 = Widest;
-    type D3 = Widest;
-    type D4 = Widest;
-    type Grid = Widest;
-    type W1 = Self::V1;
-    type W2 = Self::V2;
-    type W3 = Self::V3;
-}
+native_isa!(Widest, Widest, Widest, Widest);
 
 /// Where the fills run: the build's own lanes, or lanes chosen at run time.
 ///
@@ -315,12 +321,13 @@ pub(crate) fn run<J: Job<Native> + Job<Avx2> + Job<Avx512> + Job<Avx512Vbmi>>(jo
 #[inline]
 pub(crate) fn auto_source(dim: usize) -> HashSource {
     use HashSource::{Compute as C, Table as T};
-    /// The build's lanes: NEON's compute executes fewer instructions in 1D and 4D, its
-    /// table in 2D and 3D; on wasm32 with simd128 the table is faster in 1D to 3D, the
-    /// compute in 4D (1.4x: `cargo bench --bench wall` under node); elsewhere one source
-    /// for every dimension.
-    const BUILD: [HashSource; 4] = if cfg!(target_arch = "aarch64") {
-        [C, T, T, C]
+    /// The build's lanes: NEON's compute executes fewer instructions in every dimension
+    /// (on its vectors side by side: 10.3, 28.6, 63.1 and 143.1 per sample against the
+    /// table's 14.9, 29.1, 71.0 and 201.0); on wasm32 with simd128 the table is faster in
+    /// 1D to 3D, the compute in 4D (1.4x: `cargo bench --bench wall` under node);
+    /// elsewhere one source for every dimension.
+    const BUILD: [HashSource; 4] = if cfg!(all(target_arch = "aarch64", target_feature = "neon")) {
+        [C, C, C, C]
     } else if cfg!(all(target_arch = "wasm32", target_feature = "simd128")) {
         [T, T, T, C]
     } else {
