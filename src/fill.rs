@@ -28,8 +28,9 @@ use crate::lane::{Batch, Job, Lane, MAX_LANES};
 /// [`HashSource::DEFAULT`] on the build's lanes: `Compute` on x86 (since the 16-bit hash
 /// of the SSE2 lanes, it is ahead of the table in 2D to 4D), `Table` on the other 4-lane
 /// builds (NEON, simd128; their lanes hash in `f32`). On aarch64 the fills that take no
-/// source pick per dimension, by instruction counts under QEMU: `Compute` in 1D and 4D,
-/// `Table` in 2D and 3D (README, "Lookup vs compute"); on wasm32 with simd128, by time
+/// source (whose vectors hash side by side in 16-bit lanes) pick by instruction counts
+/// under QEMU: `Compute` in every dimension (README, "Lookup vs compute"); on wasm32 with
+/// simd128, by time
 /// under node's V8 (`cargo bench --bench wall`): `Table` in 1D to 3D, `Compute` in 4D
 /// (README, "In the browser"). Grid fills hash
 /// once per cell, so there the choice does not matter (equal instruction counts, `cargo
