@@ -4,7 +4,8 @@
 Runs the `count` binary (src/bin/count.rs) under qemu-system-arm with one guest instruction
 per translation block and every executed block logged (`-singlestep -d exec,nochain`), then
 counts the log lines between consecutive calls of `mnoise_count_mark`. Prints one row per
-case: instructions per call, with the loop's own cost (the `baseline` case) subtracted.
+case: instructions per call, with the loop's own cost (the `baseline` case) subtracted; for
+the batch fills (one call on all the points) instructions per point, the call included.
 
 Usage (in examples/firmware): cargo build --release --bin count && python3 tools/count.py
 A dynamic count, not cycles: on a Cortex-M4 most instructions take one cycle, loads two,
@@ -50,8 +51,9 @@ def main():
     print("| case | instructions per call |")
     print("|---|---:|")
     for name, c in zip(names[1:], counts[1:]):
-        print(f"| {name} | {c - base:.1f} |")
-    print(f"(loop and marker: {base:.1f} per point, subtracted)")
+        # A fill is one call for all the points: no loop of the probe's to subtract.
+        print(f"| {name} | {c if name.startswith('fill') else c - base:.1f} |")
+    print(f"(loop and marker: {base:.1f} per point, subtracted from the scalar cases)")
 
 
 main()
