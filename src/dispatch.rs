@@ -79,15 +79,18 @@ mod native {
 #[cfg(not(any(target_arch = "x86_64", target_arch = "x86")))]
 macro_rules! native_isa {
     ($v1:ty, $v2:ty, $v3:ty, $v4:ty) => {
+        native_isa!($v1, $v2, $v3, $v4; Widest);
+    };
+    ($v1:ty, $v2:ty, $v3:ty, $v4:ty; $d:ty) => {
         impl Isa for Native {
             type V1 = $v1;
             type V2 = $v2;
             type V3 = $v3;
             type V4 = $v4;
-            type D1 = Widest;
-            type D2 = Widest;
-            type D3 = Widest;
-            type D4 = Widest;
+            type D1 = $d;
+            type D2 = $d;
+            type D3 = $d;
+            type D4 = $d;
             type Grid = Widest;
             type W1 = Self::V1;
             type W2 = Self::V2;
@@ -114,12 +117,31 @@ native_isa!(Pair<Pair<Widest>>, Pair<Pair<Widest>>, Pair<Widest>, Widest);
 #[cfg(all(target_arch = "aarch64", target_feature = "neon"))]
 native_isa!(Pair<Pair<Widest>>, Pair<Widest>, Pair<Widest>, Pair<Widest>);
 
-// The other targets keep one vector: their lanes are arrays (thumbv7em, wasm without
-// simd128), or not measured.
+// 32-bit Arm (thumbv7em and the other Cortex-M targets, armv7): `wide`'s lanes are arrays
+// there and hash in `f32`, so the fills run on the scalar lane, which hashes in integers
+// (`IntHash`, one-cycle multiplies). On the Cortex-M4F the fills on `f32x4` executed 2.0x
+// to 2.3x the instructions of the scalar functions with the compute, 1.2x to 1.7x with the
+// table; on `f32` the value fills take 0.44x to 0.55x their count before (table 0.65x to
+// 0.86x), the gradient fills 0.35x to 0.63x (table 0.42x to 0.88x) (`cd examples/firmware
+// && cargo build --release --bin count && python3 tools/count.py`, its `fill` rows;
+// README, "On a microcontroller").
+#[cfg(target_arch = "arm")]
+native_isa!(f32, f32, f32, f32; f32);
+
+// wasm32 without simd128: the scalar lane in 3D and 4D, the arrays in 1D and 2D (`cargo
+// bench --bench wall` under node, builds edited by hand, then the commits before and after
+// run in turn twice: 3D 0.49x to 0.65x the time, 4D 0.51x to 0.55x; on the scalar lane 1D
+// and 2D were up to 1.6x slower on 4096 points, level on 1M); the fills with a gradient
+// were not timed and keep the arrays.
+#[cfg(all(target_arch = "wasm32", not(target_feature = "simd128")))]
+native_isa!(Widest, Widest, f32, f32);
+
+// The other targets keep one vector (their lanes are arrays, or not measured).
 #[cfg(not(any(
     target_arch = "x86_64",
     target_arch = "x86",
-    all(target_arch = "wasm32", target_feature = "simd128"),
+    target_arch = "arm",
+    target_arch = "wasm32",
     all(target_arch = "aarch64", target_feature = "neon")
 )))]
 native_isa!(Widest, Widest, Widest, Widest);

@@ -331,3 +331,113 @@ impl<I: Batch<N, G>, P: Points<N, G>, const N: usize, const G: usize> Job<I>
         }
     }
 }
+
+// Unoptimized builds only (`cargo test`, which CI runs): with the kernel forced inline, an
+// optimized build of these instances took over ten minutes to compile.
+#[cfg(all(test, debug_assertions))]
+mod tests {
+    //! The batch fills' loop on the lane types the builds give them (`dispatch.rs` picks per
+    //! target: the scalar lane on 32-bit Arm and in scalar wasm's 3D and 4D, `Widest`, and
+    //! vectors side by side on x86, aarch64 and wasm32 simd128), against the scalar kernel
+    //! bit for bit, tails included: the host's build runs each target's choice on its own
+    //! `Widest`.
+    extern crate std;
+    use super::*;
+    use std::{format, vec, vec::Vec};
+
+    fn same(a: f32, b: f32) -> bool {
+        a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+    }
+
+    /// Coordinates of axis `k`: a fixed LCG in [-100, 100) with the edge cases between.
+    fn coords(len: usize, k: usize) -> Vec<f32> {
+        const EDGES: [f32; 12] = [
+            0.0,
+            -0.0,
+            0.5,
+            -61.0,
+            60.999_996,
+            16_777_216.0,
+            -3.0e30,
+            f32::MAX,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            1.0e-40,
+        ];
+        let mut s = 0x9E37_79B9u32.wrapping_mul(k as u32 + 1);
+        (0..len)
+            .map(|i| {
+                s = s.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                if i % 7 == k {
+                    EDGES[(i / 7 + k) % EDGES.len()]
+                } else {
+                    (s >> 8) as f32 / (1u32 << 24) as f32 * 200.0 - 100.0
+                }
+            })
+            .collect()
+    }
+
+    fn check<L: Lane, const N: usize>(name: &str) {
+        for len in [0usize, 1, 2, 3, 5, 8, 15, 16, 17, 33, 70] {
+            let c: Vec<Vec<f32>> = (0..N).map(|k| coords(len, k)).collect();
+            let inputs: [&[f32]; N] = core::array::from_fn(|k| &c[k][..]);
+            for hash in [HashSource::Compute, HashSource::Table] {
+                for off in [[0; 4], crate::ModifiedNoise::new(7).offsets()] {
+                    let so = kernel::seed_offsets(&off);
+                    let mut out = vec![f32::NAN; len];
+                    NoisePoints::<false> { hash, off }.run::<L>(inputs, &mut out, &mut []);
+                    let mut dout = vec![f32::NAN; len];
+                    let mut g: Vec<Vec<f32>> = (0..N).map(|_| vec![f32::NAN; len]).collect();
+                    let mut gs: [&mut [f32]; N] = {
+                        let mut it = g.iter_mut();
+                        core::array::from_fn(|_| &mut it.next().unwrap()[..])
+                    };
+                    NoisePoints::<true> { hash, off }.run::<L>(inputs, &mut dout, &mut gs);
+                    for i in 0..len {
+                        let p: [f32; N] = core::array::from_fn(|k| c[k][i]);
+                        let v = kernel::noise::<f32, Compute, N>(p, so);
+                        let (dv, dg) = kernel::noise_d::<f32, Compute, N>(p, so);
+                        let what = format!("{name} {N}D {hash:?} {off:?} len {len} [{i}] at {p:?}");
+                        assert!(same(out[i], v), "{what}: {} vs {v}", out[i]);
+                        assert!(same(dout[i], dv), "{what} (with the gradient)");
+                        for k in 0..N {
+                            assert!(same(g[k][i], dg[k]), "{what}: gradient {k}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    fn check_all<L: Lane>(name: &str) {
+        check::<L, 1>(name);
+        check::<L, 2>(name);
+        check::<L, 3>(name);
+        check::<L, 4>(name);
+    }
+
+    #[test]
+    fn the_scalar_lane_fills_the_scalar_bits() {
+        check_all::<f32>("f32");
+    }
+
+    /// `f32x4` and vectors of it side by side, where `wide`'s lanes are 128-bit vectors
+    /// and the fills take them (SSE2, NEON, simd128); other builds' fills are the suite's.
+    #[cfg(any(
+        all(
+            any(target_arch = "x86_64", target_arch = "x86"),
+            not(target_feature = "avx")
+        ),
+        all(target_arch = "wasm32", target_feature = "simd128"),
+        all(target_arch = "aarch64", target_feature = "neon")
+    ))]
+    #[test]
+    fn vectors_fill_the_scalar_bits() {
+        use crate::lane::Pair;
+        use wide::f32x4;
+        check_all::<f32x4>("f32x4");
+        check_all::<Pair<f32x4>>("Pair<f32x4>");
+        check_all::<Pair<Pair<f32x4>>>("Pair<Pair<f32x4>>");
+    }
+}

@@ -925,9 +925,14 @@ pub(crate) trait Job<I> {
 /// dependency chains (the hash of a 3D corner is three `P` steps of six dependent operations
 /// each); two independent halves let the CPU overlap them. Every operation is `L`'s, lane
 /// by lane, so the bits are `L`'s.
-/// (Only the x86 fills use it.)
+/// (The fills of x86, aarch64 NEON and wasm32 simd128 use it: `dispatch.rs`.)
 #[cfg_attr(
-    not(any(target_arch = "x86_64", target_arch = "x86")),
+    not(any(
+        target_arch = "x86_64",
+        target_arch = "x86",
+        all(target_arch = "wasm32", target_feature = "simd128"),
+        all(target_arch = "aarch64", target_feature = "neon")
+    )),
     allow(dead_code)
 )]
 #[derive(Clone, Copy)]

@@ -118,7 +118,7 @@ fn check_d(dim: usize, p: [f32; 4], want: [f32; 5]) -> Result<(), &'static str> 
             pack(v, &g)
         }
     };
-    let mut got = [("scalar noiseN_d", scalar); 5];
+    let mut got = [("scalar noiseN_d", scalar); 7];
     for (h, hash) in [HashSource::Compute, HashSource::Table]
         .into_iter()
         .enumerate()
@@ -174,6 +174,22 @@ fn check_d(dim: usize, p: [f32; 4], want: [f32; 5]) -> Result<(), &'static str> 
         let names = [["compute x4", "compute x8"], ["table x4", "table x8"]][h];
         got[1 + 2 * h] = (names[0], r4);
         got[2 + 2 * h] = (names[1], r8);
+        // The gradient fill, on one point.
+        let (mut v, mut g) = ([0f32; 1], [[0f32; 1]; 4]);
+        let [g0, g1, g2, g3] = &mut g;
+        let r = match dim {
+            1 => n.fill1_d(&[x], &mut v, [g0]),
+            2 => n.fill2_d(&[x], &[y], &mut v, [g0, g1]),
+            3 => n.fill3_d(&[x], &[y], &[z], &mut v, [g0, g1, g2]),
+            _ => n.fill4_d(&[x], &[y], &[z], &[w], &mut v, [g0, g1, g2, g3]),
+        };
+        if r.is_err() {
+            return Err("fillN_d refused equal lengths");
+        }
+        got[5 + h] = (
+            ["compute fillN_d", "table fillN_d"][h],
+            [v[0], g[0][0], g[1][0], g[2][0], g[3][0]],
+        );
     }
     for (name, r) in got {
         if !r.iter().zip(&want).take(dim + 1).all(|(a, b)| same(*a, *b)) {
@@ -304,11 +320,12 @@ fn main() -> ! {
         batch(dim, &block[..n], &expect[..n]);
     }
     hprintln!(
-        "conformance: {} vectors, 6 paths each and the batch fill: all equal",
+        "conformance: {} vectors, 6 paths each and the batch fills (no source, compute, table): all equal",
         checked
     );
 
-    // 3. The derivative vectors: value and gradient, on 5 paths each.
+    // 3. The derivative vectors: value and gradient, on 7 paths each (the scalar function, 4
+    // and 8 lanes and the gradient fill of both sources).
     let mut checked_d = 0u32;
     for (d, text) in DDATA.iter().enumerate() {
         let dim = d + 1;
@@ -325,7 +342,7 @@ fn main() -> ! {
         debug::exit(debug::EXIT_FAILURE);
     }
     hprintln!(
-        "derivatives: {} vectors, 5 paths each: value and gradient all equal",
+        "derivatives: {} vectors, 7 paths each: value and gradient all equal",
         checked_d
     );
     debug::exit(debug::EXIT_SUCCESS);
@@ -345,19 +362,32 @@ fn batch(dim: usize, pts: &[[f32; 4]], expect: &[f32]) {
     };
     let (xs, ys, zs, ws) = (col(0), col(1), col(2), col(3));
     let n = pts.len();
-    let mut out = [0f32; 16];
-    let out = &mut out[..n];
-    let r = match dim {
-        1 => mnoise::fill1(&xs[..n], out),
-        2 => mnoise::fill2(&xs[..n], &ys[..n], out),
-        3 => mnoise::fill3(&xs[..n], &ys[..n], &zs[..n], out),
-        _ => mnoise::fill4(&xs[..n], &ys[..n], &zs[..n], &ws[..n], out),
-    };
-    r.unwrap();
-    for (i, (o, e)) in out.iter().zip(expect).enumerate() {
-        if !same(*o, *e) {
-            hprintln!("MISMATCH batch fill noise{} at {:?}", dim, &pts[i][..dim]);
-            debug::exit(debug::EXIT_FAILURE);
+    // The fill without a source, then each source.
+    for hash in [None, Some(HashSource::Compute), Some(HashSource::Table)] {
+        let mut out = [0f32; 16];
+        let out = &mut out[..n];
+        let (x, y, z, w) = (&xs[..n], &ys[..n], &zs[..n], &ws[..n]);
+        let r = match (dim, hash) {
+            (1, None) => mnoise::fill1(x, out),
+            (2, None) => mnoise::fill2(x, y, out),
+            (3, None) => mnoise::fill3(x, y, z, out),
+            (_, None) => mnoise::fill4(x, y, z, w, out),
+            (1, Some(h)) => mnoise::fill1_with(h, x, out),
+            (2, Some(h)) => mnoise::fill2_with(h, x, y, out),
+            (3, Some(h)) => mnoise::fill3_with(h, x, y, z, out),
+            (_, Some(h)) => mnoise::fill4_with(h, x, y, z, w, out),
+        };
+        r.unwrap();
+        for (i, (o, e)) in out.iter().zip(expect).enumerate() {
+            if !same(*o, *e) {
+                hprintln!(
+                    "MISMATCH batch fill ({:?}) noise{} at {:?}",
+                    hash,
+                    dim,
+                    &pts[i][..dim]
+                );
+                debug::exit(debug::EXIT_FAILURE);
+            }
         }
     }
 }
