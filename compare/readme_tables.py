@@ -35,7 +35,7 @@ WORKLOADS = [
 ]
 IMPLS = [
     "mnoise",
-    "mnoise (AVX-512F cap)",
+    "mnoise (AVX-512BW cap)",
     "mnoise (AVX2 cap)",
     "mnoise (scalar loop)",
     "quick-noise (static)",

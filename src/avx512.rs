@@ -11,8 +11,10 @@
 //! bits are those of every other path; the tests check them on every machine that has
 //! AVX-512F. Its marker `K` picks the hash domain:
 //!
-//! - `F16<Float>` (instruction set [`Avx512`], for builds without AVX-512F: the default
-//!   target and `x86-64-v3`): the `f32` hash chain of every other path;
+//! - `F16<Bw>` (instruction set [`Avx512`], for builds without AVX-512F: the default
+//!   target and `x86-64-v3`): the hash in 16-bit integer lanes (AVX-512BW), as the AVX2
+//!   lanes' two vectors side by side do: one vector's in the 16 `u16` lanes of a 256-bit
+//!   register ([`Y16`]), two side by side in the 32 of one 512-bit register ([`W32`]);
 //! - `F16<Vbmi>` (instruction set [`Avx512Vbmi`], for builds without VBMI, also
 //!   `x86-64-v4`): [`H16`], the hash in `i32` lanes with `P` read from a 128-byte table
 //!   held in two registers by one `vpermi2b` per step, the "lookup that needs no memory".
@@ -21,17 +23,19 @@
 //! # Safety
 //!
 //! The intrinsics are `unsafe` to call where their features are not known to be present.
-//! The invariant that makes every `unsafe` block here sound: a value of type `F16<Float>`
-//! exists only while code runs inside `entry_f`, the `#[target_feature(enable =
-//! "avx512f")]` entry of [`Avx512`], and a value of type `F16<Vbmi>` or [`H16`] only inside
+//! The invariant that makes every `unsafe` block here sound: a value of type `F16<Bw>`
+//! or [`Y16`] or [`W32`] exists only while code runs inside `entry_bw`, the
+//! `#[target_feature(enable = "avx512f,avx512bw")]` entry of [`Avx512`] (AVX-512F implies
+//! AVX2, which `Y16`'s steps use), and a value of type `F16<Vbmi>` or [`H16`] only inside
 //! `entry_vbmi`, the `#[target_feature(enable = "avx512f,avx512bw,avx512vbmi")]` entry of
 //! [`Avx512Vbmi`]; [`B16`] values exist only inside one of the two. `F16`'s own methods use
-//! AVX-512F only (present in both entries); the one VBMI intrinsic is in `H16`'s methods.
+//! AVX-512F only (present in both entries); the one VBMI intrinsic is in `H16`'s methods,
+//! the BW ones in `Y16`'s and `W32`'s (BW is present in both entries).
 //! The types are private to this module; outside it they are named only as the lanes of
 //! the two instruction sets, and a [`Job`] on those lanes runs only through
-//! `Dispatched::try_run`, which calls the entry after `cpu::avx512f()` (or
-//! `cpu::avx512vbmi()`, which checks F, BW and VBMI and the operating system's register
-//! state) returned `true`. Loads and stores go through `first_chunk` or read the 128-byte
+//! `Dispatched::try_run`, which calls the entry after `cpu::avx512bw()` (F and BW) or
+//! `cpu::avx512vbmi()` (F, BW and VBMI), each of which also checks the operating system's
+//! register state, returned `true`. Loads and stores go through `first_chunk` or read the 128-byte
 //! table in two 64-byte halves, so they stay in bounds.
 
 #![allow(unsafe_code)]
@@ -49,6 +53,18 @@ use core::sync::atomic::{AtomicU8, Ordering};
 use core::ops::{Add, Div, Mul, Sub};
 
 use crate::lane::{Dispatched, HashLanes, Isa, Job, Lane, Pair, SIGN};
+dispatch_cfg! {
+    avx512: {
+        use crate::lane::{MOD61_MUL, MOD61_SHIFT};
+        use core::arch::x86_64::{
+            __m256i, _mm256_add_epi16, _mm256_mulhi_epu16, _mm256_mullo_epi16, _mm256_set1_epi16,
+            _mm256_setzero_si256, _mm256_srli_epi16, _mm256_sub_epi16, _mm512_add_epi16,
+            _mm512_cvtepi32_epi16, _mm512_cvtepu16_epi32, _mm512_mulhi_epu16, _mm512_mullo_epi16,
+            _mm512_packus_epi32, _mm512_set1_epi16, _mm512_setzero_si512, _mm512_srli_epi16,
+            _mm512_sub_epi16, _mm512_unpackhi_epi16, _mm512_unpacklo_epi16,
+        };
+    } else {}
+}
 
 /// 16 `f32` lanes in one AVX-512 register.
 #[derive(Clone, Copy)]
@@ -60,17 +76,21 @@ pub(crate) struct B16(__m512i);
 
 /// How [`F16`] lanes compute the lattice hash: a marker type, one per instruction set.
 pub(crate) trait Kind: Copy + 'static {
+    /// One vector's hash.
     type Hash: HashLanes<F16<Self>>;
+    /// The hash of two vectors side by side.
+    type PairHash: HashLanes<Pair<F16<Self>>>;
 }
 
 dispatch_cfg! {
     avx512: {
-        /// AVX-512F: the hash in the `f32` lanes (the same arithmetic as every other path).
+        /// AVX-512F and BW: the hash in 16-bit integer lanes ([`Y16`], [`W32`]).
         #[derive(Clone, Copy)]
-        pub(crate) enum Float {}
+        pub(crate) enum Bw {}
 
-        impl Kind for Float {
-            type Hash = crate::lane::FloatHash<F16<Float>>;
+        impl Kind for Bw {
+            type Hash = Y16;
+            type PairHash = W32;
         }
     } else {}
 }
@@ -81,6 +101,7 @@ pub(crate) enum Vbmi {}
 
 impl Kind for Vbmi {
     type Hash = H16;
+    type PairHash = Pair<H16>;
 }
 
 impl<K> F16<K> {
@@ -121,7 +142,7 @@ fn splat_u(v: u32) -> __m512i {
 impl<K: Kind> Lane for F16<K> {
     type Bits = B16;
     type Hash = K::Hash;
-    type PairHash = Pair<K::Hash>;
+    type PairHash = K::PairHash;
 
     #[inline(always)]
     fn splat(v: f32) -> Self {
@@ -284,6 +305,89 @@ impl HashLanes<F16<Vbmi>> for H16 {
     }
 }
 
+dispatch_cfg! {
+    avx512: {
+        /// One [`F16`] vector's hash in the 16 `u16` lanes of a 256-bit register, so that
+        /// a step is seven short-latency 16-bit operations (as `avx2.rs`'s `W16`): `v*v` (at
+        /// most 121^2 = 14641, so it fits) and `v*v mod 61` by a multiply-high, a shift, a
+        /// multiply and a subtraction. The lanes are the vector's, in order (`vpmovdw`,
+        /// `vpmovzxwd`).
+        #[derive(Clone, Copy)]
+        pub(crate) struct Y16(__m256i);
+
+        impl HashLanes<F16<Bw>> for Y16 {
+            #[inline(always)]
+            fn index(i: F16<Bw>) -> Self {
+                // SAFETY: see the module docs (F16<Bw> values exist only inside the BW
+                // entry). The indices are integers in 0..=60, so both conversions are exact.
+                Y16(unsafe { _mm512_cvtepi32_epi16(_mm512_cvttps_epi32(i.0)) })
+            }
+            #[inline(always)]
+            fn zero() -> Self {
+                Y16(unsafe { _mm256_setzero_si256() })
+            }
+            #[inline(always)]
+            fn step(i: Self, o: u32, h: Self) -> Self {
+                unsafe {
+                    let v = _mm256_add_epi16(_mm256_add_epi16(i.0, _mm256_set1_epi16(o as i16)), h.0);
+                    let vv = _mm256_mullo_epi16(v, v);
+                    let q = _mm256_srli_epi16::<{ MOD61_SHIFT as i32 }>(_mm256_mulhi_epu16(
+                        vv,
+                        _mm256_set1_epi16(MOD61_MUL as i16),
+                    ));
+                    Y16(_mm256_sub_epi16(vv, _mm256_mullo_epi16(q, _mm256_set1_epi16(61))))
+                }
+            }
+            #[inline(always)]
+            fn bits(self) -> B16 {
+                B16(unsafe { _mm512_cvtepu16_epi32(self.0) })
+            }
+        }
+
+        /// The hash of two [`F16`] vectors side by side in the 32 `u16` lanes of one
+        /// register (AVX-512BW): the steps of [`Y16`] for both at once.
+        ///
+        /// The lanes are in `vpackusdw`'s order (per 128-bit quarter: four lanes of the
+        /// first vector, then four of the second); `bits` undoes exactly that order by
+        /// unpacking each quarter with zeros, so no lane crosses a quarter.
+        #[derive(Clone, Copy)]
+        pub(crate) struct W32(__m512i);
+
+        impl HashLanes<Pair<F16<Bw>>> for W32 {
+            #[inline(always)]
+            fn index(i: Pair<F16<Bw>>) -> Self {
+                // SAFETY: as in `Y16::index`; the unsigned saturating pack keeps 0..=60.
+                W32(unsafe {
+                    _mm512_packus_epi32(_mm512_cvttps_epi32(i.0.0), _mm512_cvttps_epi32(i.1.0))
+                })
+            }
+            #[inline(always)]
+            fn zero() -> Self {
+                W32(unsafe { _mm512_setzero_si512() })
+            }
+            #[inline(always)]
+            fn step(i: Self, o: u32, h: Self) -> Self {
+                unsafe {
+                    let v = _mm512_add_epi16(_mm512_add_epi16(i.0, _mm512_set1_epi16(o as i16)), h.0);
+                    let vv = _mm512_mullo_epi16(v, v);
+                    let q = _mm512_srli_epi16::<{ MOD61_SHIFT }>(_mm512_mulhi_epu16(
+                        vv,
+                        _mm512_set1_epi16(MOD61_MUL as i16),
+                    ));
+                    W32(_mm512_sub_epi16(vv, _mm512_mullo_epi16(q, _mm512_set1_epi16(61))))
+                }
+            }
+            #[inline(always)]
+            fn bits(self) -> (B16, B16) {
+                unsafe {
+                    let zero = _mm512_setzero_si512();
+                    (B16(_mm512_unpacklo_epi16(self.0, zero)), B16(_mm512_unpackhi_epi16(self.0, zero)))
+                }
+            }
+        }
+    } else {}
+}
+
 /// How many vectors side by side the VBMI batch fills take, as set by [`set_vectors`]:
 /// 0 for the choice per CPU, else 2 or 4 (for benchmarks, and for tests on any CPU).
 static VECTORS: AtomicU8 = AtomicU8::new(0);
@@ -387,11 +491,11 @@ macro_rules! avx512_isa {
 dispatch_cfg! {
     avx512: {
         avx512_isa!(
-            /// AVX-512F, the hash in `f32` lanes: for x86-64 builds without AVX-512.
-            Avx512, Float, entry_f, crate::cpu::avx512f, "avx512f",
+            /// AVX-512F and BW, the hash in 16-bit lanes: for x86-64 builds without AVX-512.
+            Avx512, Bw, entry_bw, crate::cpu::avx512bw, "avx512f,avx512bw",
             // (Two only: a Zen 5 has VBMI, so it reaches these lanes only under
             // `limit_dispatch`, and four would compile every 1D-3D batch fill again.)
-            wide: Pair<F16<Float>>, never
+            wide: Pair<F16<Bw>>, never
         );
     } else {}
 }
@@ -402,6 +506,47 @@ avx512_isa!(
     Avx512Vbmi, Vbmi, entry_vbmi, crate::cpu::avx512vbmi, "avx512f,avx512bw,avx512vbmi",
     wide: Pair<Pair<F16<Vbmi>>>, wide
 );
+
+#[cfg(all(test, not(target_feature = "avx512f")))]
+mod bw_tests {
+    extern crate std;
+    use super::{Avx512, Bw, F16};
+    use crate::lane::{Dispatched, Job, Pair, hash_check};
+    use std::vec::Vec;
+
+    /// [`hash_check::run`] inside the BW entry, on one vector ([`super::Y16`]) and on two
+    /// side by side ([`super::W32`]).
+    struct Steps<'a>(&'a mut [Vec<u32>; 2]);
+
+    impl Job<Avx512> for Steps<'_> {
+        #[inline(always)]
+        fn run(self) {
+            hash_check::run::<F16<Bw>>(&mut self.0[0]);
+            hash_check::run::<Pair<F16<Bw>>>(&mut self.0[1]);
+        }
+    }
+
+    /// The 16-bit hash gives `P(i + o + h)` for every argument, where the CPU has AVX-512F
+    /// and BW; with `MNOISE_REQUIRE_DISPATCH` naming an AVX-512 path (CI on such a CPU) it
+    /// fails where it cannot run.
+    #[test]
+    fn bw_hash_every_argument() {
+        let mut got = [Vec::new(), Vec::new()];
+        if Avx512::try_run(Steps(&mut got)).is_some() {
+            let need = std::env::var("MNOISE_REQUIRE_DISPATCH").unwrap_or_default();
+            assert!(
+                !need.starts_with("avx512"),
+                "AVX-512BW required but this CPU does not run it"
+            );
+            std::eprintln!("no AVX-512BW on this CPU: the 16-bit AVX-512 hash not tested");
+            return;
+        }
+        hash_check::check("F16<Bw>", 16, &got[0]);
+        hash_check::check("Pair<F16<Bw>>", 32, &got[1]);
+        // The 16-bit domain: exactly the integer.
+        assert!(got.iter().flatten().all(|&b| b < 61));
+    }
+}
 
 #[cfg(test)]
 mod tests {

@@ -10,13 +10,14 @@
 
 use core::sync::atomic::{AtomicU8, Ordering};
 
-/// Bits of [`STATE`]: detection ran; AVX2 usable; AVX-512F usable; AVX-512F, BW and VBMI
-/// usable; the vendor is AMD; an AMD CPU of family 26 (Zen 5) or later.
+/// Bits of [`STATE`]: detection ran; AVX2 usable; AVX-512F and BW usable; AVX-512F, BW
+/// and VBMI usable; the CPU is the one whose gathers won ([`gathers_fast`]); an AMD CPU of
+/// family 26 (Zen 5) or later.
 const CHECKED: u8 = 1;
 const AVX2: u8 = 2;
-const AVX512F: u8 = 4;
+const AVX512BW: u8 = 4;
 const AVX512VBMI: u8 = 8;
-const AMD: u8 = 16;
+const GATHERS_FAST: u8 = 16;
 const AMD_ZEN5: u8 = 32;
 
 /// 0: not checked yet; else `CHECKED` and the usable features.
@@ -40,11 +41,11 @@ pub(crate) fn avx2() -> bool {
     features() & AVX2 != 0
 }
 
-/// Whether this CPU and operating system run AVX-512F code.
+/// Whether this CPU and operating system run AVX-512F and AVX-512BW code.
 #[cfg_attr(not(any(test, not(target_feature = "avx512f"))), allow(dead_code))]
 #[inline]
-pub(crate) fn avx512f() -> bool {
-    features() & AVX512F != 0
+pub(crate) fn avx512bw() -> bool {
+    features() & AVX512BW != 0
 }
 
 /// Whether this CPU and operating system run AVX-512F, AVX-512BW and AVX-512 VBMI code.
@@ -54,11 +55,14 @@ pub(crate) fn avx512vbmi() -> bool {
     features() & AVX512VBMI != 0
 }
 
-/// Whether the CPU is AMD's (CPUID vendor `AuthenticAMD`): its AVX2 gathers are slower
-/// than Intel's relative to the 16-bit compute (the dispatch's choice of hash source).
+/// Whether the CPU is Intel's family 6 model 167 (CPUID vendor `GenuineIntel`), the one
+/// CPU whose gathers were measured faster than the compute in some dimensions (the
+/// dispatch's choice of hash source: the Xeon of docs/performance-xeon.md, AVX2 in 2D and
+/// 3D, AVX-512 in 2D). On every other CPU measured (AMD's Zen 2 to Zen 5, Intel's Ice
+/// Lake-SP, family 6 model 106) the compute wins in every dimension.
 #[inline]
-pub(crate) fn amd() -> bool {
-    features() & AMD != 0
+pub(crate) fn gathers_fast() -> bool {
+    features() & GATHERS_FAST != 0
 }
 
 /// Whether the CPU is AMD's of family 26 (`0x1A`, Zen 5) or later: the first AMD cores
@@ -78,21 +82,26 @@ fn detect() -> u8 {
     use core::arch::x86_64::{__cpuid, __cpuid_count};
     // SAFETY: CPUID exists on every x86-64 CPU.
     let l0 = unsafe { __cpuid(0) };
-    // "AuthenticAMD" in EBX, EDX, ECX.
-    let vendor = if (l0.ebx, l0.edx, l0.ecx) == (0x6874_7541, 0x6974_6E65, 0x444D_4163) {
-        AMD
-    } else {
-        0
-    };
+    // "AuthenticAMD" and "GenuineIntel" in EBX, EDX, ECX.
+    let amd = (l0.ebx, l0.edx, l0.ecx) == (0x6874_7541, 0x6974_6E65, 0x444D_4163);
+    let intel = (l0.ebx, l0.edx, l0.ecx) == (0x756E_6547, 0x4965_6E69, 0x6C65_746E);
     if l0.eax < 7 {
-        return vendor;
+        return 0;
     }
     let l1 = unsafe { __cpuid(1) };
     // The family: the base family (EAX bits 8-11), plus the extended family (bits 20-27)
-    // where the base is 15 (as AMD's and Intel's manuals define it).
+    // where the base is 15; the model: EAX bits 4-7, plus the extended model (bits 16-19)
+    // as its high four bits where the base family is 6 or 15 (as AMD's and Intel's manuals
+    // define them).
     let base = (l1.eax >> 8) & 0xF;
     let family = if base == 0xF { base + ((l1.eax >> 20) & 0xFF) } else { base };
-    let vendor = if vendor == AMD && family >= 0x1A { vendor | AMD_ZEN5 } else { vendor };
+    let model = if base == 6 || base == 0xF {
+        ((l1.eax >> 4) & 0xF) | (((l1.eax >> 16) & 0xF) << 4)
+    } else {
+        (l1.eax >> 4) & 0xF
+    };
+    let vendor = if amd && family >= 0x1A { AMD_ZEN5 } else { 0 }
+        | if intel && family == 6 && model == 167 { GATHERS_FAST } else { 0 };
     let (osxsave, avx) = (l1.ecx & (1 << 27) != 0, l1.ecx & (1 << 28) != 0);
     if !(osxsave && avx) {
         return vendor;
@@ -107,11 +116,11 @@ fn detect() -> u8 {
     if l7.ebx & (1 << 5) != 0 {
         s |= AVX2;
     }
-    if l7.ebx & (1 << 16) != 0 && xcr0 & 0b1110_0110 == 0b1110_0110 {
-        s |= AVX512F;
-        // AVX512BW is EBX bit 30, AVX512_VBMI is ECX bit 1 (the `avx512vbmi` target
-        // feature implies `avx512bw`, so the entry may use both).
-        if l7.ebx & (1 << 30) != 0 && l7.ecx & (1 << 1) != 0 {
+    // AVX512F is EBX bit 16, AVX512BW EBX bit 30, AVX512_VBMI ECX bit 1 (the
+    // `avx512vbmi` target feature implies `avx512bw`, so the VBMI entry may use both).
+    if l7.ebx & (1 << 16) != 0 && l7.ebx & (1 << 30) != 0 && xcr0 & 0b1110_0110 == 0b1110_0110 {
+        s |= AVX512BW;
+        if l7.ecx & (1 << 1) != 0 {
             s |= AVX512VBMI;
         }
     }
@@ -133,31 +142,38 @@ mod tests {
     #[test]
     fn detection_matches_std() {
         assert_eq!(super::avx2(), std::is_x86_feature_detected!("avx2"));
-        assert_eq!(super::avx512f(), std::is_x86_feature_detected!("avx512f"));
+        assert_eq!(
+            super::avx512bw(),
+            std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512bw")
+        );
         assert_eq!(
             super::avx512vbmi(),
             std::is_x86_feature_detected!("avx512f")
                 && std::is_x86_feature_detected!("avx512bw")
                 && std::is_x86_feature_detected!("avx512vbmi")
         );
-        // The vendor, against Linux's account of it (where there is one).
+        // The vendor, family and model, against Linux's account of them (where there is
+        // one): "cpu family : 26" on a Zen 5, "model : 167" on the Xeon of the gathers.
         if let Ok(info) = std::fs::read_to_string("/proc/cpuinfo") {
-            let amd = info
-                .lines()
-                .find(|l| l.starts_with("vendor_id"))
-                .is_some_and(|l| l.ends_with("AuthenticAMD"));
-            assert_eq!(super::amd(), amd, "vendor from CPUID and /proc/cpuinfo differ");
-            // The family likewise ("cpu family : 26" on a Zen 5).
-            let family: Option<u32> = info
-                .lines()
-                .find(|l| l.starts_with("cpu family"))
-                .and_then(|l| l.split(':').nth(1))
-                .and_then(|v| v.trim().parse().ok());
-            if let Some(family) = family {
+            let field = |name: &str| {
+                info.lines()
+                    .find(|l| l.split(':').next().is_some_and(|k| k.trim() == name))
+                    .and_then(|l| l.split(':').nth(1))
+                    .map(|v| std::string::String::from(v.trim()))
+            };
+            let vendor = field("vendor_id");
+            let family: Option<u32> = field("cpu family").and_then(|v| v.parse().ok());
+            let model: Option<u32> = field("model").and_then(|v| v.parse().ok());
+            if let (Some(vendor), Some(family), Some(model)) = (vendor, family, model) {
                 assert_eq!(
                     super::amd_zen5_or_later(),
-                    amd && family >= 26,
-                    "family from CPUID and /proc/cpuinfo differ"
+                    vendor == "AuthenticAMD" && family >= 26,
+                    "vendor or family from CPUID and /proc/cpuinfo differ"
+                );
+                assert_eq!(
+                    super::gathers_fast(),
+                    vendor == "GenuineIntel" && family == 6 && model == 167,
+                    "vendor, family or model from CPUID and /proc/cpuinfo differ"
                 );
             }
         }

@@ -7,8 +7,8 @@
 //! The instruction sets: [`Native`], the build's own lanes (`wide`, whose backend is fixed
 //! when it is compiled), and, with the `runtime-dispatch` feature on x86-64,
 //! [`Avx512Vbmi`] (the lanes of `avx512.rs` with the hash from a register table, for
-//! builds without VBMI), [`Avx512`] (the same lanes with the hash in `f32`, for builds
-//! without AVX-512) and [`Avx2`] (the lanes of `avx2.rs`, for every build: also on
+//! builds without VBMI), [`Avx512`] (the same lanes with the hash in 16-bit integer lanes, AVX-512BW, for
+//! builds without AVX-512) and [`Avx2`] (the lanes of `avx2.rs`, for every build: also on
 //! `x86-64-v3` they hash faster than the build's `wide` lanes), each
 //! chosen once the CPU was found to have it.
 //! Where a build cannot dispatch to one, its name is another name for `Native`, so that a
@@ -150,8 +150,9 @@ native_isa!(Widest, Widest, Widest, Widest);
 ///
 /// With the `runtime-dispatch` feature (on by default), an x86-64 build runs the batch and
 /// grid fills on AVX-512 lanes with the hash read from a register table (VBMI's
-/// `vpermi2b`) when the build lacks VBMI and the CPU has it, else on AVX-512F lanes when
-/// the build lacks AVX-512 and the CPU has it, else on the crate's own AVX2 lanes (16-bit
+/// `vpermi2b`) when the build lacks VBMI and the CPU has it, else on AVX-512 lanes with the
+/// hash in 16-bit integer lanes (AVX-512F and BW) when the build lacks AVX-512 and the CPU
+/// has them, else on the crate's own AVX2 lanes (16-bit
 /// hash, gathers; also in `x86-64-v3` builds, where they are faster than `wide`'s) when
 /// the CPU has AVX2, else on the build's own lanes.
 /// Every path gives the same bits (the tests check each one); only the speed differs.
@@ -165,8 +166,10 @@ pub enum Dispatch {
     /// The crate's AVX2 lanes (the hash of two vectors in 16-bit lanes, table reads by
     /// gathers), chosen at run time on an AVX2 CPU, also by `x86-64-v3` builds.
     Avx2,
-    /// AVX-512F lanes, the hash computed in `f32` as on the other paths, chosen at run time
-    /// (an x86-64 build without AVX-512 on an AVX-512F CPU).
+    /// AVX-512 lanes with the hash in 16-bit integer lanes (AVX-512F and BW: one vector's in
+    /// a 256-bit register, two side by side in one 512-bit register), chosen at run time (an
+    /// x86-64 build without AVX-512 on a CPU with them: Skylake-SP and later; a CPU with
+    /// AVX-512F but not BW, a Xeon Phi, takes the AVX2 path).
     Avx512,
     /// AVX-512 lanes with the hash `P` read from a 128-byte table held in two registers
     /// (`vpermi2b`: AVX-512F, BW and VBMI), chosen at run time (an x86-64 build without
@@ -357,32 +360,32 @@ pub(crate) fn auto_source(dim: usize) -> HashSource {
     };
     let by_dim = match dispatch() {
         Dispatch::Build => BUILD,
-        // On AMD's CPUs the gathers lose to the compute in every dimension: AVX2's to the
-        // 16-bit compute (Zen 2, Zen 3), the VBMI lanes' to the register table (Zen 4,
-        // docs/performance-zen4.md: 2D 1.13 to 1.20 ns against the gathers' 1.45 to 1.62).
-        Dispatch::Avx2 | Dispatch::Avx512Vbmi if gathers_slow() => [C, C, C, C],
-        // Elsewhere: i16 compute or gathers of the packed tables, gathers in 2D and 3D.
-        Dispatch::Avx2 => [C, T, T, C],
-        // f32 compute or gathers.
-        Dispatch::Avx512 => [T, T, T, T],
-        // The register table or gathers, gathers in 2D (docs/performance-xeon.md).
-        Dispatch::Avx512Vbmi => [C, T, C, C],
+        // Gathers of the packed tables won in 2D and 3D on AVX2 and in 2D on the VBMI lanes
+        // on one CPU, the Xeon of docs/performance-xeon.md. Everywhere else measured the
+        // compute (the 16-bit compute, the register table) wins in every dimension: AMD's
+        // Zen 2 to Zen 5 (the Zen 4's gathers 1.45 to 1.62 ns in 2D against the register
+        // table's 1.13 to 1.20, docs/performance-zen4.md) and Intel's Ice Lake-SP, where
+        // the AVX-512BW lanes' 16-bit compute beats their gathers too (README, "Lookup vs
+        // compute").
+        Dispatch::Avx2 if gathers_fast() => [C, T, T, C],
+        Dispatch::Avx512Vbmi if gathers_fast() => [C, T, C, C],
+        Dispatch::Avx2 | Dispatch::Avx512 | Dispatch::Avx512Vbmi => [C, C, C, C],
     };
     by_dim[dim.clamp(1, 4) - 1]
 }
 
 dispatch_cfg! {
     avx2: {
-        /// Whether the CPU's gathers lose to the compute in every dimension, on the AVX2
-        /// and the AVX-512 VBMI lanes (AMD; README, "Lookup vs compute").
+        /// Whether this CPU's gathers beat the compute in some dimensions
+        /// ([`crate::cpu::gathers_fast`]).
         #[inline]
-        fn gathers_slow() -> bool {
-            crate::cpu::amd()
+        fn gathers_fast() -> bool {
+            crate::cpu::gathers_fast()
         }
     } else {
         /// (No AVX2 dispatch in this build.)
         #[inline]
-        fn gathers_slow() -> bool {
+        fn gathers_fast() -> bool {
             false
         }
     }

@@ -16,13 +16,14 @@ use crate::lane::{Batch, Job, Lane, MAX_LANES};
 /// |---|---|---|
 /// | `wide` (the build's own lanes, also scalar) | `v*v mod 61` in exact `f32` arithmetic; in 16-bit integer lanes, eight per 128-bit register, for two `f32x4` side by side (the x86 build lanes) and for `f32x8` made of two 128-bit halves (SSE2, NEON, simd128) | one scalar load per lane and table entry |
 /// | AVX2 (run-time dispatch) | in 16-bit integer lanes, two vectors per register | `vpgatherdd` |
-/// | AVX-512F (run-time dispatch) | in exact `f32` arithmetic, 16 lanes | `vpgatherdd` |
+/// | AVX-512F and BW (run-time dispatch) | in 16-bit integer lanes: one vector's in a 256-bit register, two side by side in one 512-bit register | `vpgatherdd` |
 /// | AVX-512 VBMI (run-time dispatch) | `P` from a 128-byte table held in two registers (`vpermi2b`) | `vpgatherdd` |
 ///
 /// The batch fills of values that take no source (`fill1..4`, and `ModifiedNoise`'s fills
 /// without [`with_hash`](crate::ModifiedNoise::with_hash)) pick the faster one per path and
-/// dimension (on AVX2 and AVX-512 VBMI, per CPU vendor too: AMD's gathers lose to the
-/// compute in every dimension).
+/// dimension: on the dispatched paths the compute in every dimension, but on the one CPU
+/// whose gathers were measured faster in 2D and 3D (an Intel Xeon of family 6 model 167;
+/// on AMD's Zen 2 to Zen 5 and Intel's Ice Lake-SP the gathers lose in every dimension).
 /// [`HashSource::default()`] (the fills with a gradient, the grid fills, and
 /// [`Fractal`](crate::Fractal)'s default) is `Compute` on the dispatched paths and
 /// [`HashSource::DEFAULT`] on the build's lanes: `Compute` on x86 (since the 16-bit hash

@@ -124,7 +124,8 @@
 //! # Crate features
 //!
 //! - `runtime-dispatch` (default): on x86-64, the batch, grid, fractal and derivative fills
-//!   run on AVX-512F lanes when the build lacks AVX-512 and the CPU has it, else on AVX2
+//!   run on AVX-512 lanes (with VBMI, else AVX-512F and BW) when the build lacks them and
+//!   the CPU has them, else on AVX2
 //!   lanes when the build lacks AVX2 (the default target is SSE2 only) and the CPU has it,
 //!   detected once with CPUID ([`dispatch`], [`limit_dispatch`]). Same bits on every path;
 //!   no effect on other targets or on the lane functions. This is the crate's `unsafe`

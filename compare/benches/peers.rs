@@ -113,8 +113,8 @@ fn bench<'a>(
 }
 
 /// The `mnoise` row and its twins with the run-time dispatch capped (`limit_dispatch`
-/// around each fill): at AVX-512F (the hash in `f32` lanes, where the uncapped row reads
-/// it from a VBMI register table) and at AVX2; all timed side by side in the same rounds.
+/// around each fill): at AVX-512F and BW (the hash in 16-bit lanes, where the uncapped row
+/// reads it from a VBMI register table) and at AVX2; all timed side by side in the same rounds.
 fn mnoise_rows<'a>(
     workload: &str,
     api: &'static str,
@@ -130,7 +130,7 @@ fn mnoise_rows<'a>(
     };
     [
         bench(workload, "mnoise", api, lattice, f.clone()),
-        bench(workload, "mnoise (AVX-512F cap)", api, lattice, capped(mnoise::Dispatch::Avx512, Box::new(f.clone()))),
+        bench(workload, "mnoise (AVX-512BW cap)", api, lattice, capped(mnoise::Dispatch::Avx512, Box::new(f.clone()))),
         bench(workload, "mnoise (AVX2 cap)", api, lattice, capped(mnoise::Dispatch::Avx2, Box::new(f))),
     ]
 }
@@ -942,7 +942,7 @@ pub fn main() {
                     (named("memory table, scalar loads"), D::Build, H::Table),
                     ("AVX2 i16 compute", D::Avx2, H::Compute),
                     ("AVX2 memory table, gathers", D::Avx2, H::Table),
-                    ("AVX-512F f32 compute", D::Avx512, H::Compute),
+                    ("AVX-512BW i16 compute", D::Avx512, H::Compute),
                     ("AVX-512 memory table, gathers", D::Avx512, H::Table),
                     ("AVX-512 VBMI register table", D::Avx512Vbmi, H::Compute),
                 ];
@@ -977,7 +977,7 @@ pub fn main() {
         .unwrap_or_else(|| "unknown".into());
     println!("CPU: {cpu}; RUSTFLAGS at build time: {:?}", option_env!("RUSTFLAGS").unwrap_or(""));
     println!(
-        "quick-noise StaticArch = {}, runtime-detected = {}; mnoise fills: {:?}, {} vectors side by side on AVX-512 VBMI in 1D-3D (build lanes {build}); \"mnoise (AVX-512F cap)\", \"mnoise (AVX2 cap)\": the same fill with limit_dispatch(Avx512), limit_dispatch(Avx2); \"mnoise (2 vectors)\": with set_avx512_vectors(2)",
+        "quick-noise StaticArch = {}, runtime-detected = {}; mnoise fills: {:?}, {} vectors side by side on AVX-512 VBMI in 1D-3D (build lanes {build}); \"mnoise (AVX-512BW cap)\", \"mnoise (AVX2 cap)\": the same fill with limit_dispatch(Avx512), limit_dispatch(Avx2); \"mnoise (2 vectors)\": with set_avx512_vectors(2)",
         qn_static(),
         qn_detected(),
         mnoise::dispatch(),
