@@ -15,7 +15,8 @@ and path of the run's `sources` workloads, ns/sample per dimension, and where th
 With `--targets`, issue 10's and issue 12's ratios, one line per target and run: mnoise's
 batches against the fastest peer (4096 / 1M points), the 3-octave fBm on 1M 3D points, the
 scalar loop against noise-functions and fastnoise-lite, and the grids against the
-write-only row (and the 3D fBm grid against the one-octave grid) of the same run.
+write-only row (and the 3D fBm grid against the one-octave grid) of the same run; the
+batch and fBm lines again for the capped rows (`[AVX-512BW cap]`, `[AVX2 cap]`).
 
     python3 readme_tables.py --targets run1.txt [run2.txt ...]
 """
@@ -121,16 +122,22 @@ def targets(paths):
             return min(have)
 
         print(f"{path}:")
-        for d in ("2D", "3D", "4D"):
-            parts = []
-            for n in ("4096", "1M"):
-                w = f"scat{d[0]} {n} 1 oct"
-                t, p = fastest_peer(w)
-                parts.append(f"{t / get(w, 'mnoise'):.2f}x ({p})")
-            print(f"  batches {d}, 4096 / 1M points, fastest peer / mnoise: " + " / ".join(parts))
-        w = "scat3 1M fBm 3 oct"
-        t, p = fastest_peer(w)
-        print(f"  fBm 3 octaves, 1M points 3D: {t / get(w, 'mnoise'):.2f}x ({p})")
+        # The uncapped row, then the capped ones where the run has them (what a CPU with
+        # AVX-512 but no VBMI, or with AVX2 alone, gets: the same fill, same rounds).
+        for row in ("mnoise", "mnoise (AVX-512BW cap)", "mnoise (AVX2 cap)"):
+            if row != "mnoise" and ("scat2 4096 1 oct", row) not in ns:
+                continue
+            tag = "" if row == "mnoise" else f" [{row[len('mnoise ('):-1]}]"
+            for d in ("2D", "3D", "4D"):
+                parts = []
+                for n in ("4096", "1M"):
+                    w = f"scat{d[0]} {n} 1 oct"
+                    t, p = fastest_peer(w)
+                    parts.append(f"{t / get(w, row):.2f}x ({p})")
+                print(f"  batches {d}{tag}, 4096 / 1M points, fastest peer / mnoise: " + " / ".join(parts))
+            w = "scat3 1M fBm 3 oct"
+            t, p = fastest_peer(w)
+            print(f"  fBm 3 octaves{tag}, 1M points 3D: {t / get(w, row):.2f}x ({p})")
         for d in ("2D", "3D"):
             parts = []
             for peer in ("noise-functions", "fastnoise-lite"):
