@@ -38,8 +38,8 @@ use core::arch::x86_64::{
     _mm256_cmp_ps, _mm256_cvttps_epi32, _mm256_div_ps, _mm256_floor_ps, _mm256_loadu_ps,
     _mm256_loadu_si256, _mm256_mul_ps, _mm256_or_si256, _mm256_set1_epi32, _mm256_set1_ps,
     _mm256_sll_epi32, _mm256_srl_epi32, _mm256_storeu_ps, _mm256_storeu_si256, _mm256_sub_ps,
-    _mm256_xor_ps, _mm256_add_epi16, _mm256_mulhi_epu16, _mm256_mullo_epi16, _mm256_packus_epi32,
-    _mm256_set1_epi16, _mm256_setzero_si256, _mm256_srli_epi16, _mm256_sub_epi16,
+    _mm256_xor_ps, _mm256_add_epi16, _mm256_mulhi_epu16, _mm256_mullo_epi16, _mm256_packs_epi32,
+    _mm256_set1_epi16, _mm256_setzero_si256, _mm256_shuffle_epi8, _mm256_slli_epi32, _mm256_srli_epi16, _mm256_sub_epi16,
     _mm256_unpackhi_epi16, _mm256_unpacklo_epi16, _mm256_i32gather_epi32, _mm256_max_epi32, _mm256_min_epi32,
     _mm256_max_ps, _mm256_min_ps, _mm256_round_ps, _MM_FROUND_NO_EXC, _MM_FROUND_TO_NEAREST_INT,
 };
@@ -94,6 +94,24 @@ impl Div for F8 {
     }
 }
 
+/// For each bit `k < 4`, the `vpshufb` table of [`F8::hash_bit_to_sign`]: entry `j` (in
+/// each 128-bit half) is 0x80 where bit `k` of `j` is set, else 0.
+const SIGN_TABLES: [[u8; 32]; 4] = {
+    let mut t = [[0u8; 32]; 4];
+    let mut k = 0;
+    while k < 4 {
+        let mut j = 0;
+        while j < 32 {
+            if ((j & 15) >> k) & 1 == 1 {
+                t[k][j] = 0x80;
+            }
+            j += 1;
+        }
+        k += 1;
+    }
+    t
+};
+
 #[inline(always)]
 fn splat_u(v: u32) -> __m256i {
     // SAFETY: see the module docs; only called from F8's methods.
@@ -145,6 +163,21 @@ impl Lane for F8 {
                 splat_u(SIGN),
             )
         })
+    }
+    #[inline(always)]
+    fn hash_bit_to_sign(b: B8, bit: u32) -> B8 {
+        // The low byte moved to the top one (the shift is shared by a corner's axes),
+        // then a `vpshufb` lookup of its low four bits in a table of 0x80 where bit `bit`
+        // is set: the other bytes' indices are 0, whose entry is 0, and the low byte has
+        // bit 7 clear (which would give 0), so only bit 31 can be set, to bit `bit`.
+        let Some(t) = SIGN_TABLES.get(bit as usize) else {
+            return Self::bit_to_sign(b, bit);
+        };
+        // SAFETY: see the module docs; `t` is 32 bytes, the width of the load.
+        unsafe {
+            let table = _mm256_loadu_si256(t.as_ptr().cast());
+            B8(_mm256_shuffle_epi8(table, _mm256_slli_epi32::<24>(b.0)))
+        }
     }
     #[inline(always)]
     fn clamp_nan_high(self, lo: Self, hi: Self) -> Self {
@@ -233,19 +266,29 @@ impl Lane for F8 {
 /// 121^2 = 14641, so it fits) and `v*v mod 61` by a multiply-high, a shift, a multiply and
 /// a subtraction.
 ///
-/// The lanes are in `vpackusdw`'s order (per 128-bit half: four lanes of the first vector,
+/// The lanes are in `vpackssdw`'s order (per 128-bit half: four lanes of the first vector,
 /// then four of the second); `bits` undoes exactly that order by unpacking each half with
 /// zeros, so no lane crosses a half.
 #[derive(Clone, Copy)]
 pub(crate) struct W16(__m256i);
 
 impl HashLanes<Pair<F8>> for W16 {
+    /// The index before the Euclidean fix-up, as [`Int16Hash`](crate::lane::Int16Hash):
+    /// `v = i + o + h` in `-61..=121` as a 16-bit two's complement, whose `vpmullw` square
+    /// is `v^2 <= 14641` exactly.
+    const SIGNED_INDEX: bool = true;
+    /// The signs by `vpshufb` ([`F8::hash_bit_to_sign`]): `fill3` 30.4 -> 29.4 and
+    /// `fill4` 65.5 -> 63.0 instructions per sample (`cargo bench --bench instructions`);
+    /// one vector's float hash keeps the shifts (there the four tables cost spills:
+    /// `fill4_d` 173.6 -> 187.7).
+    const BYTE_SIGNS: bool = true;
+
     #[inline(always)]
     fn index(i: Pair<F8>) -> Self {
         // SAFETY: see the module docs (F8 values exist only inside the AVX2 entry). The
-        // indices are integers in 0..=60, so the conversion is exact and the unsigned
+        // indices are integers in -61..=60, so the conversion is exact and the signed
         // saturating pack keeps them.
-        W16(unsafe { _mm256_packus_epi32(_mm256_cvttps_epi32(i.0.0), _mm256_cvttps_epi32(i.1.0)) })
+        W16(unsafe { _mm256_packs_epi32(_mm256_cvttps_epi32(i.0.0), _mm256_cvttps_epi32(i.1.0)) })
     }
     #[inline(always)]
     fn zero() -> Self {
@@ -319,7 +362,7 @@ fn entry<J: Job<Avx2>>(job: J) {
 mod tests {
     extern crate std;
     use super::{Avx2, F8};
-    use crate::lane::{Dispatched, Job, Pair, hash_check};
+    use crate::lane::{Dispatched, Job, Lane, Pair, hash_check};
     use std::vec::Vec;
 
     /// [`hash_check::run`] inside the AVX2 entry: one vector (the float hash) and two side
@@ -331,6 +374,45 @@ mod tests {
         fn run(self) {
             hash_check::run::<F8>(&mut self.0[0]);
             hash_check::run::<Pair<F8>>(&mut self.0[1]);
+        }
+    }
+
+    /// [`F8::hash_bit_to_sign`] against the shifts of `bit_to_sign`, inside the AVX2 entry:
+    /// every low byte below 128 under several patterns of the bits above it, bits 0 to 3.
+    struct Signs<'a>(&'a mut Vec<(u32, u32, u32, u32)>);
+
+    impl Job<Avx2> for Signs<'_> {
+        #[inline(always)]
+        fn run(self) {
+            for high in [0u32, 0x4B00_0000, 0xFFFF_FF00, 0x0012_3400] {
+                for base in (0..128u32).step_by(8) {
+                    let v: [u32; 8] = core::array::from_fn(|k| high | (base + k as u32));
+                    let b = F8::load_bits(&v);
+                    for bit in 0..4 {
+                        let (mut got, mut want) = ([0u32; 8], [0u32; 8]);
+                        F8::store_bits(F8::hash_bit_to_sign(b, bit), &mut got);
+                        F8::store_bits(F8::bit_to_sign(b, bit), &mut want);
+                        for k in 0..8 {
+                            self.0.push((v[k], bit, got[k], want[k]));
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn avx2_hash_bit_to_sign_every_byte() {
+        let mut got = Vec::new();
+        if Avx2::try_run(Signs(&mut got)).is_some() {
+            let need = std::env::var("MNOISE_REQUIRE_DISPATCH").unwrap_or_default();
+            assert!(need.is_empty() || need == "build", "AVX2 required but this CPU does not run it");
+            std::eprintln!("no AVX2 on this CPU: the AVX2 sign lookup not tested");
+            return;
+        }
+        assert_eq!(got.len(), 4 * 128 * 4);
+        for (v, bit, g, w) in got {
+            assert_eq!(g, w, "hash_bit_to_sign({v:#x}, {bit})");
         }
     }
 

@@ -209,16 +209,25 @@ pub(crate) fn fill_points<L: Lane, const N: usize, const G: usize>(
     const { assert!(L::LANES <= MAX_LANES) };
     let w = L::LANES;
     let n = out.len();
+    // Every slice cut to `n` (the callers checked that the lengths are equal, so this cuts
+    // nothing), so that the loop's slices of `i..i + w` need no bounds checks and
+    // the loads no fallback: measured, the AVX2 `fill3` loop's checks and zeroed fallbacks
+    // were 35 of its 533 instructions per 16 points.
+    let mut inputs = inputs;
+    for s in &mut inputs {
+        *s = &s[..n];
+    }
+    let grads = grads.each_mut().map(|g| &mut g[..n]);
     let mut i = 0;
     while i + w <= n {
         let mut p = [L::splat(0.0); N];
         for k in 0..N {
-            p[k] = L::load(&inputs[k][i..]);
+            p[k] = L::load(&inputs[k][i..i + w]);
         }
         let (v, g) = field.eval(p);
-        v.store(&mut out[i..]);
+        v.store(&mut out[i..i + w]);
         for k in 0..G {
-            g[k].store(&mut grads[k][i..]);
+            g[k].store(&mut grads[k][i..i + w]);
         }
         i += w;
     }

@@ -113,6 +113,9 @@ pub trait Strategy {
     /// Bit of `corners()[c]` that holds the x gradient sign of corner `c`; the y, z and w
     /// signs follow in the next bits.
     const BASE: [u32; MAX_CORNERS];
+    /// Whether [`corners`](Self::corners) gives one hash per corner in `0..=60` in the
+    /// low bits of its lanes (so its signs may be read by [`Lane::hash_bit_to_sign`]).
+    const ONE_HASH: bool;
 
     /// The hashes of the `2^N` corners of the cell with lattice indices `i` (each in
     /// `0..=60`; in `-61..=60` where [`signed_index`](Self::signed_index)). Corner `c` has
@@ -136,6 +139,7 @@ pub(crate) enum Compute {}
 
 impl Strategy for Compute {
     const BASE: [u32; MAX_CORNERS] = [0; MAX_CORNERS];
+    const ONE_HASH: bool = true;
 
     #[inline(always)]
     fn signed_index<L: Lane>() -> bool {
@@ -188,6 +192,7 @@ pub(crate) enum Table {}
 
 impl Strategy for Table {
     const BASE: [u32; MAX_CORNERS] = [0, 4, 8, 12, 0, 4, 8, 12, 0, 4, 8, 12, 0, 4, 8, 12];
+    const ONE_HASH: bool = false;
 
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
@@ -228,6 +233,7 @@ impl Strategy for Table {
 fn corner<L: Lane, S: Strategy, const N: usize, const C: usize>(
     ax: &[Axis<L>; N],
     h: &[L::Bits; MAX_CORNERS],
+    lookup: bool,
 ) -> L {
     // (Plain code, no closures, in the kernel: a closure cannot be `#[inline(always)]` on
     // stable Rust, and the AVX2 path of `avx2.rs` needs the kernel inlined into its
@@ -235,10 +241,10 @@ fn corner<L: Lane, S: Strategy, const N: usize, const C: usize>(
     if C >= 1 << N {
         return L::splat(0.0);
     }
-    let mut sum = corner_term::<L, S, C>(&ax[0], h, 0);
+    let mut sum = corner_term::<L, S, C>(&ax[0], h, 0, lookup);
     if N <= 2 {
         for (k, a) in ax.iter().enumerate().skip(1) {
-            sum = sum + corner_term::<L, S, C>(a, h, k);
+            sum = sum + corner_term::<L, S, C>(a, h, k, lookup);
         }
     } else {
         // An index loop in 3D and 4D: with one codegen unit (and so with LTO) LLVM left
@@ -248,7 +254,7 @@ fn corner<L: Lane, S: Strategy, const N: usize, const C: usize>(
         // iterator loop is kept: the index loop cost 1 to 2% in the 2D loop.
         #[allow(clippy::needless_range_loop)]
         for k in 1..N {
-            sum = sum + corner_term::<L, S, C>(&ax[k], h, k);
+            sum = sum + corner_term::<L, S, C>(&ax[k], h, k, lookup);
         }
     }
     sum
@@ -261,9 +267,36 @@ fn corner_term<L: Lane, S: Strategy, const C: usize>(
     a: &Axis<L>,
     h: &[L::Bits; MAX_CORNERS],
     k: usize,
+    lookup: bool,
 ) -> L {
     let d = if (C >> k) & 1 == 0 { a.f } else { a.f1 };
-    d.flip(L::bit_to_sign(h[C], S::BASE[C] + k as u32))
+    d.flip(sign::<L, S, C>(h, k, lookup))
+}
+
+/// Corner `C`'s gradient sign on axis `k`, as a sign-bit mask; `lookup`: by
+/// [`Lane::hash_bit_to_sign`] where the strategy's bits allow it (the hash domain's
+/// [`HashLanes::BYTE_SIGNS`]: [`sign_lookup`]).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn sign<L: Lane, S: Strategy, const C: usize>(
+    h: &[L::Bits; MAX_CORNERS],
+    k: usize,
+    lookup: bool,
+) -> L::Bits {
+    let bit = S::BASE[C] + k as u32;
+    if S::ONE_HASH && lookup {
+        L::hash_bit_to_sign(h[C], bit)
+    } else {
+        L::bit_to_sign(h[C], bit)
+    }
+}
+
+/// Whether the kernel reads the gradient signs of hashes from `L`'s hash domain by
+/// [`Lane::hash_bit_to_sign`] (its [`HashLanes::BYTE_SIGNS`]).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn sign_lookup<L: Lane>() -> bool {
+    <L::Hash as HashLanes<L>>::BYTE_SIGNS
 }
 
 /// `a + t*(b - a)`.
@@ -337,7 +370,7 @@ pub(crate) fn noise_whole<L: Lane, S: Strategy, const N: usize>(
     off: Option<&[u32; 4]>,
 ) -> L {
     let (ax, h) = cell::<L, S, N>(p, off);
-    blend::<L, S, N>(&ax, &h)
+    blend::<L, S, N>(&ax, &h, sign_lookup::<L>())
 }
 
 /// [`noise`] on two vectors side by side ([`Pair`]): their cells together (so that the
@@ -377,8 +410,9 @@ pub(crate) fn noise_split<L: Lane, S: Strategy, const N: usize>(
         h0[c] = h[c].0;
         h1[c] = h[c].1;
     }
-    let v0 = blend::<L, S, N>(&a0, &h0);
-    let v1 = blend::<L, S, N>(&a1, &h1);
+    let lookup = sign_lookup::<Pair<L>>();
+    let v0 = blend::<L, S, N>(&a0, &h0, lookup);
+    let v1 = blend::<L, S, N>(&a1, &h1, lookup);
     Pair(v0, v1)
 }
 
@@ -392,11 +426,12 @@ pub(crate) fn noise_d<L: Lane, S: Strategy, const N: usize>(
     off: Option<&[u32; 4]>,
 ) -> (L, [L; N]) {
     let (ax, h) = cell::<L, S, N>(p, off);
-    let v = per_corner!(corner::<L, S, N>(&ax, &h));
+    let lookup = sign_lookup::<L>();
+    let v = per_corner!(corner::<L, S, N>(&ax, &h, lookup));
     let zero = L::splat(0.0);
     let mut g = [[zero; MAX_CORNERS]; N];
     for (k, gk) in g.iter_mut().enumerate() {
-        *gk = per_corner!(corner_slope::<L, S, N>(&h, k));
+        *gk = per_corner!(corner_slope::<L, S, N>(&h, k, lookup));
     }
     let (mut s, mut ds) = ([zero; N], [zero; N]);
     for k in 0..N {
@@ -422,11 +457,12 @@ pub(crate) fn fade_slope<L: Lane>(f: L, f1: L) -> L {
 fn corner_slope<L: Lane, S: Strategy, const N: usize, const C: usize>(
     h: &[L::Bits; MAX_CORNERS],
     k: usize,
+    lookup: bool,
 ) -> L {
     if C >= 1 << N {
         return L::splat(0.0);
     }
-    L::splat(1.0).flip(L::bit_to_sign(h[C], S::BASE[C] + k as u32))
+    L::splat(1.0).flip(sign::<L, S, C>(h, k, lookup))
 }
 
 /// The noise value from the per-axis terms and the corner hashes (laid out as `S` lays
@@ -436,8 +472,9 @@ fn corner_slope<L: Lane, S: Strategy, const N: usize, const C: usize>(
 pub(crate) fn blend<L: Lane, S: Strategy, const N: usize>(
     ax: &[Axis<L>; N],
     h: &[L::Bits; MAX_CORNERS],
+    lookup: bool,
 ) -> L {
-    let v = per_corner!(corner::<L, S, N>(ax, h));
+    let v = per_corner!(corner::<L, S, N>(ax, h, lookup));
     let mut s = [L::splat(0.0); N];
     for k in 0..N {
         s[k] = ax[k].s;

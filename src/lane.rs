@@ -66,6 +66,14 @@ pub trait Lane:
     fn flip(self, sign: Self::Bits) -> Self;
     /// Bit `bit` of `b`, moved to bit 31, all other bits clear.
     fn bit_to_sign(b: Self::Bits, bit: u32) -> Self::Bits;
+    /// [`bit_to_sign`](Self::bit_to_sign) for a hash's bits: `bit < 4` and the low byte
+    /// of every lane of `b` below 128 (the computed hash, `0..=60`, in the low bits), the
+    /// bits above it anything. The default is `bit_to_sign`; a lane type with a byte
+    /// lookup may read the bit by it.
+    #[inline(always)]
+    fn hash_bit_to_sign(b: Self::Bits, bit: u32) -> Self::Bits {
+        Self::bit_to_sign(b, bit)
+    }
     /// `(b >> shift) & mask` as an `f32`; the result must be below 2^23.
     fn field_to_f32(b: Self::Bits, shift: u32, mask: u32) -> Self;
     /// `table[i]` for each lane, where `i` is an exact integer-valued `f32` in range.
@@ -161,6 +169,10 @@ pub trait HashLanes<L: Lane>: Copy {
     /// fix-up, an integer in `-61..=60` congruent to the index mod 61: a domain whose steps
     /// square their argument exactly (`(v + 61)^2 = v^2 mod 61`) may, and saves the fix-up.
     const SIGNED_INDEX: bool = false;
+    /// Whether the kernel reads the gradient signs from this domain's [`bits`](Self::bits)
+    /// by [`Lane::hash_bit_to_sign`] instead of [`Lane::bit_to_sign`] (the same bits; the
+    /// faster one by count, per domain).
+    const BYTE_SIGNS: bool = false;
     /// The lattice index `i` (an integer in `0..=60` held in the `f32` lanes; in `-61..=60`
     /// where [`SIGNED_INDEX`](Self::SIGNED_INDEX)).
     fn index(i: L) -> Self;
@@ -352,6 +364,9 @@ impl HashLanes<f32> for Int16Hash {
 }
 
 impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
+    const SIGNED_INDEX: bool = <L::Hash as HashLanes<L>>::SIGNED_INDEX;
+    const BYTE_SIGNS: bool = <L::Hash as HashLanes<L>>::BYTE_SIGNS;
+
     #[inline(always)]
     fn index(i: Pair<L>) -> Self {
         Pair(L::Hash::index(i.0), L::Hash::index(i.1))
@@ -669,19 +684,21 @@ wide_cfg! {
         /// one `u16x8`: lane `j` of the first half in the low 16 bits of 32-bit lane `j`, lane `j`
         /// of the second in the high 16 bits (so packing and unpacking are two bit operations
         /// each, on every `wide` backend, and no 16-bit lane ever mixes the halves). Each step is
-        /// one pass of 16-bit integer operations for all eight lanes, exact: `v <= 121`, so
-        /// `v*v <= 14641` fits, and `mod 61` is by [`MOD61_MUL`]. With `f32` lanes of 128 bits, the
+        /// one pass of 16-bit integer operations for all eight lanes, exact: `v = i + o + h` lies
+        /// in `-61..=121` (it takes the kernel's signed index, [`HashLanes::SIGNED_INDEX`]), so
+        /// the wrapping `v*v` is `v^2 <= 14641`, and `mod 61` is by [`MOD61_MUL`]. With `f32` lanes of 128 bits, the
         /// float hash of the same eight lanes takes two passes of seven operations.
         #[derive(Clone, Copy)]
         pub struct U16Hash(wide::u16x8);
 
         impl U16Hash {
-            /// The hash lanes of two halves of integer-valued lanes `0..=60`.
+            /// The hash lanes of two halves of integer-valued lanes `-61..=60`, each as a
+            /// 16-bit two's complement.
             #[inline(always)]
             fn pack(a: f32x4, b: f32x4) -> Self {
-                // `trunc_int` of small non-negative integers is exact on every backend.
+                // `trunc_int` of small integers is exact on every backend.
                 let (a, b): (u32x4, u32x4) = (cast(a.trunc_int()), cast(b.trunc_int()));
-                U16Hash(cast(a | (b << 16)))
+                U16Hash(cast((a & u32x4::splat(0xFFFF)) | (b << 16)))
             }
             #[inline(always)]
             fn step(self, o: u32, h: Self) -> Self {
@@ -704,6 +721,8 @@ wide_cfg! {
     u16_lanes: {
     /// Two `f32x4` vectors side by side (the x86 build lanes' [`Pair`]s).
     impl HashLanes<Pair<f32x4>> for U16Hash {
+        const SIGNED_INDEX: bool = true;
+
         #[inline(always)]
         fn index(i: Pair<f32x4>) -> Self {
             U16Hash::pack(i.0, i.1)
@@ -728,6 +747,8 @@ wide_cfg! {
     split_f32x8: {
     /// One `f32x8`, its two 128-bit halves side by side.
     impl HashLanes<f32x8> for U16Hash {
+        const SIGNED_INDEX: bool = true;
+
         #[inline(always)]
         fn index(i: f32x8) -> Self {
             let [a, b]: [f32x4; 2] = cast(i);
@@ -1017,6 +1038,10 @@ impl<L: Lane> Lane for Pair<L> {
         (L::bit_to_sign(b.0, bit), L::bit_to_sign(b.1, bit))
     }
     #[inline(always)]
+    fn hash_bit_to_sign(b: Self::Bits, bit: u32) -> Self::Bits {
+        (L::hash_bit_to_sign(b.0, bit), L::hash_bit_to_sign(b.1, bit))
+    }
+    #[inline(always)]
     fn clamp_nan_high(self, lo: Self, hi: Self) -> Self {
         Pair(
             self.0.clamp_nan_high(lo.0, hi.0),
@@ -1119,9 +1144,21 @@ pub(crate) mod hash_check {
     use std::vec::Vec;
 
     /// The lane `k` index of round `base`: `base + k`, or `base` past 60.
-    fn index(base: u32, k: usize) -> u32 {
-        let v = base + k as u32;
+    fn index(base: i32, k: usize) -> i32 {
+        let v = base + k as i32;
         if v <= 60 { v } else { base }
+    }
+
+    /// The first index a hash domain takes: -61 where it takes the kernel's signed index
+    /// ([`HashLanes::SIGNED_INDEX`]), else 0.
+    fn lowest(signed: bool) -> i32 {
+        if signed { -61 } else { 0 }
+    }
+
+    /// The rounds of [`run_hash`] from index `lo` on `lanes` lanes, each of 2 offsets and
+    /// 62 previous hashes (none, and 0..=60).
+    fn rows(lanes: usize, lo: i32) -> usize {
+        (60 - lo) as usize / lanes + 1
     }
 
     /// Runs every step on `L`'s own hash, with the indices `i` across the lanes; appends
@@ -1131,10 +1168,11 @@ pub(crate) mod hash_check {
         run_hash::<L, L::Hash>(out)
     }
 
-    /// [`run`] on the hash `H` of lanes `L` (one `L` need not use).
+    /// [`run`] on the hash `H` of lanes `L` (one `L` need not use): the indices `0..=60`,
+    /// and from -61 where `H` takes signed ones.
     #[inline(always)]
     pub(crate) fn run_hash<L: Lane, H: HashLanes<L>>(out: &mut Vec<u32>) -> usize {
-        for base in (0..=60u32).step_by(L::LANES) {
+        for base in (lowest(H::SIGNED_INDEX)..=60).step_by(L::LANES) {
             let i: [f32; MAX_LANES] = core::array::from_fn(|k| index(base, k) as f32);
             let ix = H::index(L::load(&i));
             for o in 0..=1 {
@@ -1152,18 +1190,28 @@ pub(crate) mod hash_check {
         L::LANES
     }
 
-    /// Checks what [`run`] gave on `lanes` lanes: the low six bits are the hash, and the
-    /// bits above them are the same in every lane of every step.
+    /// Checks what [`run`] gave on `lanes` lanes: the low six bits are the hash of the
+    /// index mod 61, and the bits above them are the same in every lane of every step.
+    /// Whether the run began at a signed index is read from its length (the two lengths
+    /// differ for every width up to 61 lanes; any other length fails).
     pub(crate) fn check(name: &str, lanes: usize, got: &[u32]) {
+        let step = 2 * 62 * lanes;
+        let lo = if got.len() == rows(lanes, -61) * step {
+            -61
+        } else {
+            0
+        };
+        assert_eq!(got.len(), rows(lanes, lo) * step, "{name}: steps");
         let mut rows = got.chunks_exact(lanes);
         let high = got[0] & !0x3F;
-        for base in (0..=60u32).step_by(lanes) {
+        for base in (lo..=60).step_by(lanes) {
             for o in 0..=1u32 {
                 for h in [None].into_iter().chain((0..=60u32).map(Some)) {
                     let row = rows.next().expect("too few steps");
                     for (k, &b) in row.iter().enumerate() {
                         let i = index(base, k);
-                        let want = crate::hash::perm(i + o + h.unwrap_or(0));
+                        let v = (i + o as i32 + h.unwrap_or(0) as i32).rem_euclid(61) as u32;
+                        let want = crate::hash::perm(v);
                         assert_eq!(b & 0x3F, want, "{name}: P({i} + {o} + {h:?}), lane {k}");
                         assert_eq!(b & !0x3F, high, "{name}: stray bits, lane {k}");
                     }
