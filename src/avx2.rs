@@ -296,15 +296,8 @@ impl HashLanes<Pair<F8>> for W16 {
     }
     #[inline(always)]
     fn step(i: Self, o: u32, h: Self) -> Self {
-        unsafe {
-            let v = _mm256_add_epi16(_mm256_add_epi16(i.0, _mm256_set1_epi16(o as i16)), h.0);
-            let vv = _mm256_mullo_epi16(v, v);
-            let q = _mm256_srli_epi16::<{ MOD61_SHIFT as i32 }>(_mm256_mulhi_epu16(
-                vv,
-                _mm256_set1_epi16(MOD61_MUL as i16),
-            ));
-            W16(_mm256_sub_epi16(vv, _mm256_mullo_epi16(q, _mm256_set1_epi16(61))))
-        }
+        // SAFETY: see the module docs (W16 values exist only inside the AVX2 entry).
+        W16(unsafe { step16(i.0, o, h.0) })
     }
     #[inline(always)]
     fn bits(self) -> (B8, B8) {
@@ -312,6 +305,28 @@ impl HashLanes<Pair<F8>> for W16 {
             let zero = _mm256_setzero_si256();
             (B8(_mm256_unpacklo_epi16(self.0, zero)), B8(_mm256_unpackhi_epi16(self.0, zero)))
         }
+    }
+}
+
+/// One hash step `P(i + o + h)` on 16 `u16` lanes of a 256-bit register: `v*v` by a 16-bit
+/// multiply, `mod 61` by [`MOD61_MUL`]'s multiply-high, a shift, a multiply and a
+/// subtraction. [`W16`]'s step, and that of AVX-512BW's one-vector hash (`avx512::Y16`).
+///
+/// # Safety
+///
+/// The CPU must have AVX2: callers run inside the AVX2 entry, or inside the AVX-512BW
+/// entry, whose `avx512f` implies `avx2`.
+#[inline(always)]
+pub(crate) unsafe fn step16(i: __m256i, o: u32, h: __m256i) -> __m256i {
+    // SAFETY: the caller's (AVX2 is present).
+    unsafe {
+        let v = _mm256_add_epi16(_mm256_add_epi16(i, _mm256_set1_epi16(o as i16)), h);
+        let vv = _mm256_mullo_epi16(v, v);
+        let q = _mm256_srli_epi16::<{ MOD61_SHIFT as i32 }>(_mm256_mulhi_epu16(
+            vv,
+            _mm256_set1_epi16(MOD61_MUL as i16),
+        ));
+        _mm256_sub_epi16(vv, _mm256_mullo_epi16(q, _mm256_set1_epi16(61)))
     }
 }
 
@@ -377,6 +392,14 @@ mod tests {
         }
     }
 
+    /// Where the CPU lacks AVX2: fails if `MNOISE_REQUIRE_DISPATCH` names AVX2 or better
+    /// (CI on such a CPU), else says that `what` was not tested.
+    fn not_run(what: &str) {
+        let need = std::env::var("MNOISE_REQUIRE_DISPATCH").unwrap_or_default();
+        assert!(need.is_empty() || need == "build", "AVX2 required but this CPU does not run it");
+        std::eprintln!("no AVX2 on this CPU: {what} not tested");
+    }
+
     /// [`F8::hash_bit_to_sign`] against the shifts of `bit_to_sign`, inside the AVX2 entry:
     /// every low byte below 128 under several patterns of the bits above it, bits 0 to 3.
     struct Signs<'a>(&'a mut Vec<(u32, u32, u32, u32)>);
@@ -405,10 +428,7 @@ mod tests {
     fn avx2_hash_bit_to_sign_every_byte() {
         let mut got = Vec::new();
         if Avx2::try_run(Signs(&mut got)).is_some() {
-            let need = std::env::var("MNOISE_REQUIRE_DISPATCH").unwrap_or_default();
-            assert!(need.is_empty() || need == "build", "AVX2 required but this CPU does not run it");
-            std::eprintln!("no AVX2 on this CPU: the AVX2 sign lookup not tested");
-            return;
+            return not_run("the AVX2 sign lookup");
         }
         assert_eq!(got.len(), 4 * 128 * 4);
         for (v, bit, g, w) in got {
@@ -423,10 +443,7 @@ mod tests {
     fn avx2_hash_every_argument() {
         let mut got = [Vec::new(), Vec::new()];
         if Avx2::try_run(Steps(&mut got)).is_some() {
-            let need = std::env::var("MNOISE_REQUIRE_DISPATCH").unwrap_or_default();
-            assert!(need.is_empty() || need == "build", "AVX2 required but this CPU does not run it");
-            std::eprintln!("no AVX2 on this CPU: the AVX2 hash not tested");
-            return;
+            return not_run("the AVX2 hash");
         }
         hash_check::check("F8", 8, &got[0]);
         hash_check::check("Pair<F8>", 16, &got[1]);

@@ -26,7 +26,7 @@
 //! The invariant that makes every `unsafe` block here sound: a value of type `F16<Bw>`
 //! or [`Y16`] or [`W32`] exists only while code runs inside `entry_bw`, the
 //! `#[target_feature(enable = "avx512f,avx512bw")]` entry of [`Avx512`] (AVX-512F implies
-//! AVX2, which `Y16`'s steps use), and a value of type `F16<Vbmi>` or [`H16`] only inside
+//! AVX2, which `Y16`'s steps, `avx2::step16`, use), and a value of type `F16<Vbmi>` or [`H16`] only inside
 //! `entry_vbmi`, the `#[target_feature(enable = "avx512f,avx512bw,avx512vbmi")]` entry of
 //! [`Avx512Vbmi`]; [`B16`] values exist only inside one of the two. `F16`'s own methods use
 //! AVX-512F only (present in both entries); the one VBMI intrinsic is in `H16`'s methods,
@@ -57,8 +57,7 @@ dispatch_cfg! {
     avx512: {
         use crate::lane::{MOD61_MUL, MOD61_SHIFT};
         use core::arch::x86_64::{
-            __m256i, _mm256_add_epi16, _mm256_mulhi_epu16, _mm256_mullo_epi16, _mm256_set1_epi16,
-            _mm256_setzero_si256, _mm256_srli_epi16, _mm256_sub_epi16, _mm512_add_epi16,
+            __m256i, _mm256_setzero_si256, _mm512_add_epi16,
             _mm512_cvtepi32_epi16, _mm512_cvtepu16_epi32, _mm512_mulhi_epu16, _mm512_mullo_epi16,
             _mm512_packus_epi32, _mm512_set1_epi16, _mm512_setzero_si512, _mm512_srli_epi16,
             _mm512_sub_epi16, _mm512_unpackhi_epi16, _mm512_unpacklo_epi16,
@@ -328,15 +327,9 @@ dispatch_cfg! {
             }
             #[inline(always)]
             fn step(i: Self, o: u32, h: Self) -> Self {
-                unsafe {
-                    let v = _mm256_add_epi16(_mm256_add_epi16(i.0, _mm256_set1_epi16(o as i16)), h.0);
-                    let vv = _mm256_mullo_epi16(v, v);
-                    let q = _mm256_srli_epi16::<{ MOD61_SHIFT as i32 }>(_mm256_mulhi_epu16(
-                        vv,
-                        _mm256_set1_epi16(MOD61_MUL as i16),
-                    ));
-                    Y16(_mm256_sub_epi16(vv, _mm256_mullo_epi16(q, _mm256_set1_epi16(61))))
-                }
+                // SAFETY: see the module docs (Y16 values exist only inside the BW entry,
+                // whose `avx512f` implies the AVX2 that `step16` needs).
+                Y16(unsafe { crate::avx2::step16(i.0, o, h.0) })
             }
             #[inline(always)]
             fn bits(self) -> B16 {

@@ -273,9 +273,8 @@ fn corner_term<L: Lane, S: Strategy, const C: usize>(
     d.flip(sign::<L, S, C>(h, k, lookup))
 }
 
-/// Corner `C`'s gradient sign on axis `k`, as a sign-bit mask; `lookup`: by
-/// [`Lane::hash_bit_to_sign`] where the strategy's bits allow it (the hash domain's
-/// [`HashLanes::BYTE_SIGNS`]: [`sign_lookup`]).
+/// Corner `C`'s gradient sign on axis `k`, as a sign-bit mask; with `lookup`
+/// ([`sign_lookup`]) by [`Lane::hash_bit_to_sign`].
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn sign<L: Lane, S: Strategy, const C: usize>(
@@ -284,19 +283,20 @@ fn sign<L: Lane, S: Strategy, const C: usize>(
     lookup: bool,
 ) -> L::Bits {
     let bit = S::BASE[C] + k as u32;
-    if S::ONE_HASH && lookup {
+    if lookup {
         L::hash_bit_to_sign(h[C], bit)
     } else {
         L::bit_to_sign(h[C], bit)
     }
 }
 
-/// Whether the kernel reads the gradient signs of hashes from `L`'s hash domain by
-/// [`Lane::hash_bit_to_sign`] (its [`HashLanes::BYTE_SIGNS`]).
+/// Whether the kernel reads the gradient signs by [`Lane::hash_bit_to_sign`]: where `S`
+/// gives one hash per corner ([`Strategy::ONE_HASH`]) in a domain of `L` that asks for it
+/// ([`HashLanes::BYTE_SIGNS`]).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn sign_lookup<L: Lane>() -> bool {
-    <L::Hash as HashLanes<L>>::BYTE_SIGNS
+fn sign_lookup<L: Lane, S: Strategy>() -> bool {
+    S::ONE_HASH && <L::Hash as HashLanes<L>>::BYTE_SIGNS
 }
 
 /// `a + t*(b - a)`.
@@ -370,7 +370,7 @@ pub(crate) fn noise_whole<L: Lane, S: Strategy, const N: usize>(
     off: Option<&[u32; 4]>,
 ) -> L {
     let (ax, h) = cell::<L, S, N>(p, off);
-    blend::<L, S, N>(&ax, &h, sign_lookup::<L>())
+    blend::<L, S, N>(&ax, &h, sign_lookup::<L, S>())
 }
 
 /// [`noise`] on two vectors side by side ([`Pair`]): their cells together (so that the
@@ -410,7 +410,7 @@ pub(crate) fn noise_split<L: Lane, S: Strategy, const N: usize>(
         h0[c] = h[c].0;
         h1[c] = h[c].1;
     }
-    let lookup = sign_lookup::<Pair<L>>();
+    let lookup = sign_lookup::<Pair<L>, S>();
     let v0 = blend::<L, S, N>(&a0, &h0, lookup);
     let v1 = blend::<L, S, N>(&a1, &h1, lookup);
     Pair(v0, v1)
@@ -426,7 +426,7 @@ pub(crate) fn noise_d<L: Lane, S: Strategy, const N: usize>(
     off: Option<&[u32; 4]>,
 ) -> (L, [L; N]) {
     let (ax, h) = cell::<L, S, N>(p, off);
-    let lookup = sign_lookup::<L>();
+    let lookup = sign_lookup::<L, S>();
     let v = per_corner!(corner::<L, S, N>(&ax, &h, lookup));
     let zero = L::splat(0.0);
     let mut g = [[zero; MAX_CORNERS]; N];
