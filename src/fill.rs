@@ -211,8 +211,8 @@ pub(crate) fn fill_points<L: Lane, const N: usize, const G: usize>(
     let n = out.len();
     // Every slice cut to `n` (the callers checked that the lengths are equal, so this cuts
     // nothing), so that the loop's slices of `i..i + w` need no bounds checks and
-    // the loads no fallback: measured, the AVX2 `fill3` loop's checks and zeroed fallbacks
-    // were 35 of its 533 instructions per 16 points.
+    // the loads no fallback (before, a compare and branch per slice and vector and a
+    // zeroed register per load: commit 218022c, `cargo bench --bench instructions`).
     let mut inputs = inputs;
     for s in &mut inputs {
         *s = &s[..n];
