@@ -347,14 +347,15 @@ pub(crate) fn run<J: Job<Native> + Job<Avx2> + Job<Avx512> + Job<Avx512Vbmi>>(jo
 pub(crate) fn auto_source(dim: usize) -> HashSource {
     use HashSource::{Compute as C, Table as T};
     /// The build's lanes: NEON's compute executes fewer instructions in every dimension
-    /// (on its vectors side by side: 10.3, 28.6, 63.1 and 143.1 per sample against the
-    /// table's 14.9, 29.1, 71.0 and 201.0); on wasm32 with simd128 the table is faster in
-    /// 1D to 3D, the compute in 4D (1.4x: `cargo bench --bench wall` under node);
-    /// elsewhere one source for every dimension.
+    /// (on its vectors side by side, since commit 218022c: 9.4, 25.9, 59.1 and 134.4 per
+    /// sample against the table's 14.5, 27.7, 69.8 and 199.8); on wasm32 with simd128 the
+    /// compute is faster in 1D (1.3x to 1.9x since 218022c's signed index) and 4D (1.4x),
+    /// the table in 2D and 3D (`cargo bench --bench wall` under node); elsewhere one
+    /// source for every dimension.
     const BUILD: [HashSource; 4] = if cfg!(all(target_arch = "aarch64", target_feature = "neon")) {
         [C, C, C, C]
     } else if cfg!(all(target_arch = "wasm32", target_feature = "simd128")) {
-        [T, T, T, C]
+        [C, T, T, C]
     } else {
         [HashSource::DEFAULT; 4]
     };

@@ -32,7 +32,8 @@ use crate::lane::{Batch, Job, Lane, MAX_LANES};
 /// source (whose vectors hash side by side in 16-bit lanes) pick by instruction counts
 /// under QEMU: `Compute` in every dimension (README, "Lookup vs compute"); on wasm32 with
 /// simd128, by time
-/// under node's V8 (`cargo bench --bench wall`): `Table` in 1D to 3D, `Compute` in 4D
+/// under node's V8 (`cargo bench --bench wall`): `Compute` in 1D and 4D, `Table` in 2D
+/// and 3D
 /// (README, "In the browser"). Grid fills hash
 /// once per cell, so there the choice does not matter (equal instruction counts, `cargo
 /// bench --bench instructions`).
