@@ -282,6 +282,7 @@ impl HashLanes<Pair<F8>> for W16 {
     /// one vector's float hash keeps the shifts (there the four tables cost spills:
     /// `fill4_d` 173.6 -> 187.7).
     const BYTE_SIGNS: bool = true;
+    const JOINT: bool = true;
 
     #[inline(always)]
     fn index(i: Pair<F8>) -> Self {

@@ -8,7 +8,7 @@ use core::fmt;
 use crate::fill::{HashSource, NoisePoints, Points};
 use crate::hash::{PERIOD, perm};
 use crate::kernel::{self, Axis, MAX_CORNERS, axis, fade_slope, per_corner};
-use crate::lane::{Dim, Isa, Job, Lane, MAX_LANES};
+use crate::lane::{Dim, HashLanes, Isa, Job, Lane, MAX_LANES, Pair};
 
 /// A uniform grid of `N`-dimensional sample points.
 ///
@@ -855,26 +855,60 @@ fn refresh_with<L: Lane, S: kernel::Strategy, const N: usize>(
             continue;
         }
         *slab_y = y;
-        for jv in 0..block / lanes {
+        // In 1D and 2D two vectors of columns at a time where there are two and their pair
+        // domain holds both in one register (`HashLanes::JOINT`: the 16-bit lanes of AVX2,
+        // SSE2, NEON, simd128), as the batch fills' hash does. (In 3D, with two slabs of 64
+        // columns, the pairs executed 1% more instructions, not fewer.)
+        let joint = N <= 2 && <L::PairHash as HashLanes<Pair<L>>>::JOINT;
+        let mut jv = 0;
+        while jv < block / lanes {
             let v = jv * lanes;
             if v >= cols {
                 break;
             }
-            let h = S::corners::<L, 2>(&[L::load(&ix[v..]), L::splat(y as f32)], None);
-            let (f, f1) = (L::load(&fx[v..]), L::load(&f1x[v..]));
-            // The slab's corners: corner `c` of the 2D cell is corner `4j + c`.
-            for (c, &h) in h.iter().enumerate().take(4) {
-                let corner = 4 * j + c;
-                if corner < 1 << N {
-                    let bit = S::BASE[c];
-                    let d = if c & 1 == 0 { f } else { f1 };
-                    let base = corner * N * block + v;
-                    L::store_bits(d.flip(L::bit_to_sign(h, bit)).to_bits(), &mut words[base..]);
-                    for k in 1..N {
-                        let sign = L::bit_to_sign(h, bit + k as u32);
-                        L::store_bits(sign, &mut words[base + k * block..]);
-                    }
-                }
+            if joint && jv + 1 < block / lanes && v + lanes < cols {
+                let x = Pair(L::load(&ix[v..]), L::load(&ix[v + lanes..]));
+                let h = S::corners::<Pair<L>, 2>(&[x, Pair::splat(y as f32)], None);
+                let h0 = [h[0].0, h[1].0, h[2].0, h[3].0];
+                let h1 = [h[0].1, h[1].1, h[2].1, h[3].1];
+                slab_words::<L, S, N>(h0, j, v, [fx, f1x], words);
+                slab_words::<L, S, N>(h1, j, v + lanes, [fx, f1x], words);
+                jv += 2;
+            } else {
+                let h = S::corners::<L, 2>(&[L::load(&ix[v..]), L::splat(y as f32)], None);
+                slab_words::<L, S, N>([h[0], h[1], h[2], h[3]], j, v, [fx, f1x], words);
+                jv += 1;
+            }
+        }
+    }
+}
+
+/// Writes slab `j`'s corner words at the vector of columns `v` from the corner hashes `h`
+/// of the columns' 2D cells (laid out as `S` lays them out): corner `c` of the 2D cell is
+/// corner `4j + c`.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn slab_words<L: Lane, S: kernel::Strategy, const N: usize>(
+    h: [L::Bits; 4],
+    j: usize,
+    v: usize,
+    [fx, f1x]: [&[f32]; 2],
+    words: &mut [u32],
+) where
+    Dim<N>: GridScratch,
+{
+    let block = <Dim<N> as GridScratch>::COLS;
+    let (f, f1) = (L::load(&fx[v..]), L::load(&f1x[v..]));
+    for (c, h) in h.into_iter().enumerate() {
+        let corner = 4 * j + c;
+        if corner < 1 << N {
+            let bit = S::BASE[c];
+            let d = if c & 1 == 0 { f } else { f1 };
+            let base = corner * N * block + v;
+            L::store_bits(d.flip(L::bit_to_sign(h, bit)).to_bits(), &mut words[base..]);
+            for k in 1..N {
+                let sign = L::bit_to_sign(h, bit + k as u32);
+                L::store_bits(sign, &mut words[base + k * block..]);
             }
         }
     }

@@ -173,6 +173,10 @@ pub trait HashLanes<L: Lane>: Copy {
     /// by [`Lane::hash_bit_to_sign`] instead of [`Lane::bit_to_sign`] (the same bits; the
     /// faster one by count, per domain).
     const BYTE_SIGNS: bool = false;
+    /// Whether this is a pair domain that holds both halves of a [`Pair`] in one register
+    /// (so that two vectors hash for about the price of one): where it is, the grid
+    /// engine hashes two vectors of columns at a time (`grid::refresh_with`).
+    const JOINT: bool = false;
     /// The lattice index `i` (an integer in `0..=60` held in the `f32` lanes; in `-61..=60`
     /// where [`SIGNED_INDEX`](Self::SIGNED_INDEX)).
     fn index(i: L) -> Self;
@@ -722,6 +726,7 @@ wide_cfg! {
     /// Two `f32x4` vectors side by side (the x86 build lanes' [`Pair`]s).
     impl HashLanes<Pair<f32x4>> for U16Hash {
         const SIGNED_INDEX: bool = true;
+        const JOINT: bool = true;
 
         #[inline(always)]
         fn index(i: Pair<f32x4>) -> Self {
