@@ -369,7 +369,9 @@ impl HashLanes<f32> for Int16Hash {
 
 impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
     const SIGNED_INDEX: bool = <L::Hash as HashLanes<L>>::SIGNED_INDEX;
-    const BYTE_SIGNS: bool = <L::Hash as HashLanes<L>>::BYTE_SIGNS;
+    // `BYTE_SIGNS` not forwarded: two domains side by side (the AVX2 lanes' 1D and 2D
+    // fills and 3D gradient fill, on `Pair<W16>`) read their signs by shifts, which
+    // executed fewer instructions than `vpshufb` there (`cargo bench --bench instructions`).
 
     #[inline(always)]
     fn index(i: Pair<L>) -> Self {
