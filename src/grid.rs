@@ -845,6 +845,11 @@ fn refresh_with<L: Lane, S: kernel::Strategy, const N: usize>(
 {
     let lanes = L::LANES;
     let block = <Dim<N> as GridScratch>::COLS;
+    // In 1D and 2D two vectors of columns at a time where there are two and their pair
+    // domain holds both in one register (`HashLanes::JOINT`: the 16-bit lanes of AVX2,
+    // SSE2, NEON, simd128), as the batch fills' hash does. (In 3D, with two slabs of 64
+    // columns, the pairs executed 1% more instructions, not fewer.)
+    let joint = N <= 2 && <L::PairHash as HashLanes<Pair<L>>>::JOINT;
     for (j, slab_y) in ent_y.iter_mut().enumerate().take(1 << N.saturating_sub(2)) {
         let mut acc = 0;
         for k in (2..N).rev() {
@@ -855,11 +860,6 @@ fn refresh_with<L: Lane, S: kernel::Strategy, const N: usize>(
             continue;
         }
         *slab_y = y;
-        // In 1D and 2D two vectors of columns at a time where there are two and their pair
-        // domain holds both in one register (`HashLanes::JOINT`: the 16-bit lanes of AVX2,
-        // SSE2, NEON, simd128), as the batch fills' hash does. (In 3D, with two slabs of 64
-        // columns, the pairs executed 1% more instructions, not fewer.)
-        let joint = N <= 2 && <L::PairHash as HashLanes<Pair<L>>>::JOINT;
         let mut jv = 0;
         while jv < block / lanes {
             let v = jv * lanes;

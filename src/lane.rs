@@ -370,8 +370,9 @@ impl HashLanes<f32> for Int16Hash {
 impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
     const SIGNED_INDEX: bool = <L::Hash as HashLanes<L>>::SIGNED_INDEX;
     // `BYTE_SIGNS` not forwarded: two domains side by side (the AVX2 lanes' 1D and 2D
-    // fills and 3D gradient fill, on `Pair<W16>`) read their signs by shifts, which
-    // executed fewer instructions than `vpshufb` there (`cargo bench --bench instructions`).
+    // fills, with and without a gradient, on `Pair<W16>`) read their signs by shifts,
+    // which executed fewer instructions than `vpshufb` there (`cargo bench --bench
+    // instructions`: `fill1` 5.32 -> 5.10, `fill1_d` 7.65 -> 7.24 per sample).
 
     #[inline(always)]
     fn index(i: Pair<L>) -> Self {
