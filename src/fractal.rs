@@ -1,7 +1,7 @@
 //! Fractal sums of octaves: fBm, turbulence and ridged noise, on every path.
 
 use crate::fill::{HashSource, PointField, Points, fill_points};
-use crate::grid::{Emit, GradFill, Grid, GridFill, GridScratch, grid_chunks, grid_fill};
+use crate::grid::{Emit, EmitLoop, GradFill, Grid, GridFill, GridScratch, grid_chunks, grid_fill};
 use crate::hash::offsets;
 use crate::kernel::{self, Compute, Table};
 use crate::lane::{Dim, Lane};
@@ -281,8 +281,65 @@ struct Octave {
     c: f32,
     kind: FractalKind,
     first: bool,
-    /// `Some((norm, lo))` for the last octave.
-    finish: Option<(f32, f32)>,
+    last: bool,
+    /// `finish`'s parameters (used by the last octave).
+    norm: f32,
+    lo: f32,
+}
+
+impl Octave {
+    /// [`Emit::emit`] of this octave as if of kind `kind` and, by `last`, the last octave
+    /// or not ([`OctaveAt`] passes them as constants).
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn value<L: Lane, const N: usize>(&self, (kind, last): (FractalKind, bool), n: L, old: L) -> L {
+        let old = if self.first { L::splat(0.0) } else { old };
+        let sum = old + L::splat(self.amp) * term::<L, N>(kind, n);
+        if last {
+            finish(self.norm, self.lo, sum)
+        } else {
+            sum
+        }
+    }
+
+    /// [`Emit::emit_d`] of this octave, as [`Octave::value`].
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn value_d<L: Lane, const N: usize>(
+        &self,
+        (kind, last): (FractalKind, bool),
+        n: L,
+        g: [L; N],
+        old: L,
+        mut old_g: [L; N],
+    ) -> (L, [L; N]) {
+        let zero = L::splat(0.0);
+        let old = if self.first {
+            old_g = [zero; N];
+            zero
+        } else {
+            old
+        };
+        if kind == FractalKind::DampedFbm {
+            // `old_g` holds `D`, the octave gradients so far.
+            let sum = old + L::splat(self.amp) * damped_term(&mut old_g, &g, n);
+            return if last {
+                (finish(self.norm, self.lo, sum), [L::splat(f32::NAN); N])
+            } else {
+                (sum, old_g)
+            };
+        }
+        let sum = old + L::splat(self.amp) * term::<L, N>(kind, n);
+        add_octave_gradient(kind, self.c, n, &g, &mut old_g);
+        if last {
+            for d in &mut old_g {
+                *d = *d * L::splat(self.norm);
+            }
+            (finish(self.norm, self.lo, sum), old_g)
+        } else {
+            (sum, old_g)
+        }
+    }
 }
 
 impl<L: Lane, const N: usize> Emit<L, N> for Octave {
@@ -291,43 +348,94 @@ impl<L: Lane, const N: usize> Emit<L, N> for Octave {
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn emit(&self, n: L, old: L) -> L {
-        let old = if self.first { L::splat(0.0) } else { old };
-        let sum = old + L::splat(self.amp) * term::<L, N>(self.kind, n);
-        match self.finish {
-            Some((norm, lo)) => finish(norm, lo, sum),
-            None => sum,
-        }
+        self.value::<L, N>((self.kind, self.last), n, old)
     }
 
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
-    fn emit_d(&self, n: L, g: [L; N], old: L, mut old_g: [L; N]) -> (L, [L; N]) {
-        let zero = L::splat(0.0);
-        let old = if self.first {
-            old_g = [zero; N];
-            zero
-        } else {
-            old
-        };
-        if self.kind == FractalKind::DampedFbm {
-            // `old_g` holds `D`, the octave gradients so far.
-            let sum = old + L::splat(self.amp) * damped_term(&mut old_g, &g, n);
-            return match self.finish {
-                Some((norm, lo)) => (finish(norm, lo, sum), [L::splat(f32::NAN); N]),
-                None => (sum, old_g),
+    fn emit_d(&self, n: L, g: [L; N], old: L, old_g: [L; N]) -> (L, [L; N]) {
+        self.value_d::<L, N>((self.kind, self.last), n, g, old, old_g)
+    }
+
+    /// The loops that ask for it (the 3D value rows, run in two passes, whose second pass
+    /// is little more than the octave's operations) run on [`OctaveAt`], one copy per kind
+    /// (`DampedFbm`'s value term is `Fbm`'s, and its value grid does not come here) and
+    /// whether the octave is the last: 6, and no jump table on the kind and tests of the
+    /// place per vector (the 3D fBm grid's one-pass loop had 54 instructions per vector on
+    /// AVX2, 8 of them those). Copies per kind and place (12), and of the gradient loops
+    /// (16 more), took the release build of the library from 121 to 142 and 184 s. Not on
+    /// targets without an OS, where flash is scarce (on thumbv7em a program filling a 3D
+    /// fBm grid had 13 KiB more `.text` with those 28 copies, 108 -> 121 KiB).
+    #[cfg(target_os = "none")]
+    #[inline]
+    fn each<B: EmitLoop<L, N>>(&self, body: B) {
+        body.run(self);
+    }
+
+    /// (See the other cfg.)
+    #[cfg(not(target_os = "none"))]
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn each<B: EmitLoop<L, N>>(&self, body: B) {
+        if !B::SPECIALIZE {
+            return body.run(self);
+        }
+        macro_rules! at_last {
+            ($k:ident) => {
+                if self.last {
+                    body.run(&OctaveAt::<{ $k }, true>(self))
+                } else {
+                    body.run(&OctaveAt::<{ $k }, false>(self))
+                }
             };
         }
-        let sum = old + L::splat(self.amp) * term::<L, N>(self.kind, n);
-        add_octave_gradient(self.kind, self.c, n, &g, &mut old_g);
-        match self.finish {
-            Some((norm, lo)) => {
-                for d in &mut old_g {
-                    *d = *d * L::splat(norm);
-                }
-                (finish(norm, lo, sum), old_g)
-            }
-            None => (sum, old_g),
+        match self.kind {
+            FractalKind::Fbm | FractalKind::DampedFbm => at_last!(FBM),
+            FractalKind::Turbulence => at_last!(TURBULENCE),
+            FractalKind::Ridged => at_last!(RIDGED),
         }
+    }
+}
+
+/// [`FractalKind`]s as the constants of [`OctaveAt`].
+#[cfg(not(target_os = "none"))]
+const FBM: u8 = 0;
+#[cfg(not(target_os = "none"))]
+const TURBULENCE: u8 = 1;
+#[cfg(not(target_os = "none"))]
+const RIDGED: u8 = 2;
+
+/// The value [`Emit`] of an [`Octave`] of kind `K` (one of the constants [`FBM`] ..)
+/// that is the last octave if `LAST`: the same operations, those run-time choices made
+/// at compile time.
+#[cfg(not(target_os = "none"))]
+struct OctaveAt<'a, const K: u8, const LAST: bool>(&'a Octave);
+
+#[cfg(not(target_os = "none"))]
+impl<const K: u8, const LAST: bool> OctaveAt<'_, K, LAST> {
+    const PLACE: (FractalKind, bool) = (
+        match K {
+            FBM => FractalKind::Fbm,
+            TURBULENCE => FractalKind::Turbulence,
+            _ => FractalKind::Ridged,
+        },
+        LAST,
+    );
+}
+
+#[cfg(not(target_os = "none"))]
+impl<L: Lane, const N: usize, const K: u8, const LAST: bool> Emit<L, N> for OctaveAt<'_, K, LAST> {
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn emit(&self, n: L, old: L) -> L {
+        self.0.value::<L, N>(Self::PLACE, n, old)
+    }
+
+    /// (Not called: the gradient loops run on the [`Octave`].)
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn emit_d(&self, n: L, g: [L; N], old: L, old_g: [L; N]) -> (L, [L; N]) {
+        self.0.value_d::<L, N>(Self::PLACE, n, g, old, old_g)
     }
 }
 
@@ -660,7 +768,9 @@ fn octave_grids<L: Lane, const N: usize, const G: usize>(
             c: amp * freq,
             kind: f.kind,
             first: o == 0,
-            finish: (o + 1 == octaves).then_some((norm, lo)),
+            last: o + 1 == octaves,
+            norm,
+            lo,
         };
         grid_fill::<L, N, G>(f.hash, grid.size, off, out, coord, &emit, grads);
     }

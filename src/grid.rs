@@ -393,12 +393,105 @@ pub(crate) trait Emit<L, const N: usize> {
     /// The value and gradient stored, from the noise `n`, its gradient `g` and the old
     /// contents of the outputs.
     fn emit_d(&self, n: L, g: [L; N], old: L, old_g: [L; N]) -> (L, [L; N]);
+
+    /// Whether `emit` stores the noise as it is (so a loop stores it as it computes it).
+    const DIRECT: bool = false;
+
+    /// Runs the loop over vectors `body` with this emit, or, where `body` asks for it
+    /// ([`EmitLoop::SPECIALIZE`]), with an emit that stores the same bits and holds the
+    /// choices this one makes at run time as type parameters (a fractal octave's kind, and
+    /// whether it is the last), so that the loop does not branch on them once per vector.
+    /// One copy of `body` per such type.
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn each<B: EmitLoop<L, N>>(&self, body: B)
+    where
+        Self: Sized,
+    {
+        body.run(self);
+    }
+}
+
+/// A loop of a grid fill over vectors of samples, generic over the [`Emit`] it stores
+/// with (what a closure generic over its argument's type would be).
+pub(crate) trait EmitLoop<L, const N: usize> {
+    /// Whether the loop is worth copies per emit type (see [`Emit::each`]).
+    #[cfg_attr(target_os = "none", allow(dead_code))]
+    const SPECIALIZE: bool;
+    fn run<E: Emit<L, N>>(self, emit: &E);
+}
+
+/// The values of the whole vectors of one row of samples, stored into `out`: the row
+/// loop of the lanes below 16 (see `by_vector` in [`grid_fill`]). In 3D, where the emit
+/// does more than store ([`Emit::DIRECT`]), in two passes over the row: the noise into a
+/// row of scratch, then what the emit stores.
+struct ValueRow<'a, L, const N: usize> {
+    words: &'a [u32],
+    sums: &'a [u32],
+    sx: &'a [f32],
+    last: (L, L),
+    s: [L; N],
+    out: &'a mut [f32],
+}
+
+impl<L, const N: usize> ValueRow<'_, L, N> {
+    /// Whether a row whose emit does more than store runs in two passes: in 3D, where
+    /// that was measured faster (AVX2 on a Zen 3, `cd compare && COMPARE_FILTER=grid cargo
+    /// bench --bench compare`: a one-octave fBm grid 0.92 -> 0.78 ns per sample, the
+    /// 3-octave one 2.74-2.78 -> 2.45-2.65), not in 2D (0.55 -> 0.59-0.68: its chains are
+    /// shorter), nor in 1D and 4D (not measured), nor on targets without an OS (in-order
+    /// cores, and flash: the copies of [`Emit::each`]).
+    const TWO_PASS: bool = N == 3 && !cfg!(target_os = "none");
+}
+
+impl<L: Lane, const N: usize> EmitLoop<L, N> for ValueRow<'_, L, N>
+where
+    Dim<N>: GridScratch,
+{
+    const SPECIALIZE: bool = Self::TWO_PASS;
+
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn run<E: Emit<L, N>>(self, emit: &E) {
+        let lanes = L::LANES;
+        let block = <Dim<N> as GridScratch>::COLS;
+        let value = |j: usize| {
+            grid_value::<L, N>(self.words, self.sums, self.sx, j * lanes, self.last, self.s)
+        };
+        if E::DIRECT || !Self::TWO_PASS {
+            // (`j` bounded by the block, so that no load below is checked.)
+            for (j, d) in (0..block / lanes).zip(self.out.chunks_exact_mut(lanes)) {
+                emit.emit(value(j), L::load(d)).store(d);
+            }
+            return;
+        }
+        // The noise of the row first, then what is stored: each vector's chain of
+        // dependent operations is the plain grid's, not that and the emit's (a fractal
+        // octave's amplitude, sum, normalization and clamp add seven operations and about
+        // 13 cycles to a chain of about 40), so the out-of-order core overlaps as many
+        // vectors as in the plain grid.
+        let mut row = <Dim<N> as GridScratch>::cols();
+        let row = row.as_mut();
+        let len = self.out.len();
+        for (j, r) in (0..block / lanes).zip(row[..len].chunks_exact_mut(lanes)) {
+            value(j).store(r);
+        }
+        for (d, r) in self
+            .out
+            .chunks_exact_mut(lanes)
+            .zip(row.chunks_exact(lanes))
+        {
+            emit.emit(L::load(r), L::load(d)).store(d);
+        }
+    }
 }
 
 /// Store the noise (and its gradient).
 pub(crate) struct Store;
 
 impl<L, const N: usize> Emit<L, N> for Store {
+    const DIRECT: bool = true;
+
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn emit(&self, n: L, _old: L) -> L {
@@ -779,12 +872,14 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                         let full = cols / lanes;
                         let (body, dst) = out[base..base + cols].split_at_mut(full * lanes);
                         if !by_vector {
-                            // (`j` bounded by the block, so that no load below is checked.)
-                            for (j, d) in (0..block / lanes).zip(body.chunks_exact_mut(lanes)) {
-                                let n =
-                                    grid_value::<L, N>(words, sums, &sx[..], j * lanes, last, s);
-                                emit.emit(n, L::load(d)).store(d);
-                            }
+                            emit.each(ValueRow {
+                                words,
+                                sums,
+                                sx: &sx[..],
+                                last,
+                                s,
+                                out: body,
+                            });
                         }
                         if !dst.is_empty() {
                             let v = full * lanes;

@@ -508,6 +508,11 @@ pub fn main() {
         if oct == 1 {
             // The floor of any grid fill: writing the buffer alone (issue 12's baseline).
             pend.push(bench(&w, "write only", "slice fill", None, |o| o.fill(black_box(0.5))));
+            // A fractal of one octave: the plain grid's noise, and on each vector the
+            // octave's operations (amplitude, sum, normalization, clamp) after it.
+            pend.push(bench(&w, "mnoise (Fractal, 1 octave)", "Fractal::fill_grid2", None, move |o| {
+                fr.fill_grid2(&g, o).unwrap()
+            }));
         } else {
             // What the fBm's octaves cost as plain grids: one-octave grids at its three
             // frequencies (steps 1/16, 1/8, 1/4), one after the other into the buffer.
@@ -620,6 +625,9 @@ pub fn main() {
         });
         if oct == 1 {
             pend.push(bench(&w, "write only", "slice fill", None, |o| o.fill(black_box(0.5))));
+            pend.push(bench(&w, "mnoise (Fractal, 1 octave)", "Fractal::fill_grid3", None, move |o| {
+                fr.fill_grid3(&g, o).unwrap()
+            }));
         } else {
             pend.push(bench(&w, "mnoise (its octaves as grids)", "3 x fill_grid3", None, move |o| {
                 for f in [1.0, 2.0, 4.0] {
