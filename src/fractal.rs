@@ -357,12 +357,11 @@ impl<L: Lane, const N: usize> Emit<L, N> for Octave {
         self.value_d::<L, N>((self.kind, self.last), n, g, old, old_g)
     }
 
-    /// The loops that ask for it (the 3D value rows, run in two passes, whose second pass
-    /// is little more than the octave's operations) run on [`OctaveAt`], one copy per kind
-    /// (`DampedFbm`'s value term is `Fbm`'s, and its value grid does not come here) and
-    /// whether the octave is the last: 6, and no jump table on the kind and tests of the
-    /// place per vector (the 3D fBm grid's one-pass loop had 54 instructions per vector on
-    /// AVX2, 8 of them those). Copies per kind and place (12), and of the gradient loops
+    /// The second pass of the 3D value rows (little more than the octave's operations)
+    /// runs on [`OctaveAt`], one copy per kind (`DampedFbm`'s value term is `Fbm`'s, and
+    /// its value grid does not come here) and whether the octave is the last: 6, and no
+    /// jump table on the kind and tests of the place per vector (the 3D fBm grid's one-pass
+    /// loop had 54 instructions per vector on AVX2, 8 of them those). Copies per kind and place (12), and of the gradient loops
     /// (16 more), took the release build of the library from 121 to 142 and 184 s. Not on
     /// targets without an OS, where flash is scarce (on thumbv7em a program filling a 3D
     /// fBm grid had 13 KiB more `.text` with those 28 copies, 108 -> 121 KiB).
@@ -377,9 +376,6 @@ impl<L: Lane, const N: usize> Emit<L, N> for Octave {
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn each<B: EmitLoop<L, N>>(&self, body: B) {
-        if !B::SPECIALIZE {
-            return body.run(self);
-        }
         macro_rules! at_last {
             ($k:ident) => {
                 if self.last {

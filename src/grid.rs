@@ -397,11 +397,10 @@ pub(crate) trait Emit<L, const N: usize> {
     /// Whether `emit` stores the noise as it is (so a loop stores it as it computes it).
     const DIRECT: bool = false;
 
-    /// Runs the loop over vectors `body` with this emit, or, where `body` asks for it
-    /// ([`EmitLoop::SPECIALIZE`]), with an emit that stores the same bits and holds the
-    /// choices this one makes at run time as type parameters (a fractal octave's kind, and
-    /// whether it is the last), so that the loop does not branch on them once per vector.
-    /// One copy of `body` per such type.
+    /// Runs the loop over vectors `body` with this emit, or with an emit that stores the
+    /// same bits and holds the choices this one makes at run time as type parameters (a
+    /// fractal octave's kind, and whether it is the last), so that the loop does not branch
+    /// on them once per vector. One copy of `body` per such type.
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn each<B: EmitLoop<L, N>>(&self, body: B)
@@ -415,9 +414,6 @@ pub(crate) trait Emit<L, const N: usize> {
 /// A loop of a grid fill over vectors of samples, generic over the [`Emit`] it stores
 /// with (what a closure generic over its argument's type would be).
 pub(crate) trait EmitLoop<L, const N: usize> {
-    /// Whether the loop is worth copies per emit type (see [`Emit::each`]).
-    #[cfg_attr(target_os = "none", allow(dead_code))]
-    const SPECIALIZE: bool;
     fn run<E: Emit<L, N>>(self, emit: &E);
 }
 
@@ -434,25 +430,21 @@ struct ValueRow<'a, L, const N: usize> {
     out: &'a mut [f32],
 }
 
-impl<L, const N: usize> ValueRow<'_, L, N> {
-    /// Whether a row whose emit does more than store runs in two passes: in 3D, where
-    /// that was measured faster (AVX2 on a Zen 3, `cd compare && COMPARE_FILTER=grid cargo
-    /// bench --bench compare`: a one-octave fBm grid 0.92 -> 0.78 ns per sample, the
-    /// 3-octave one 2.74-2.78 -> 2.45-2.65), not in 2D (0.55 -> 0.59-0.68: its chains are
-    /// shorter), nor in 1D and 4D (not measured), nor on targets without an OS (in-order
-    /// cores, and flash: the copies of [`Emit::each`]).
-    const TWO_PASS: bool = N == 3 && !cfg!(target_os = "none");
-}
-
-impl<L: Lane, const N: usize> EmitLoop<L, N> for ValueRow<'_, L, N>
+impl<L: Lane, const N: usize> ValueRow<'_, L, N>
 where
     Dim<N>: GridScratch,
 {
-    const SPECIALIZE: bool = Self::TWO_PASS;
+    /// Whether a row whose emit does more than store runs in two passes: in 3D, where
+    /// that was measured faster (AVX2 on a Zen 3, `cd compare && COMPARE_FILTER=grid cargo
+    /// bench --bench compare`: a one-octave fBm grid 0.89-0.91 -> 0.76-0.77 ns per sample,
+    /// the 3-octave one 2.70-2.72 -> 2.43), not in 2D (0.55 -> 0.59-0.68: its chains are
+    /// shorter), nor in 1D and 4D (not measured), nor on targets without an OS (in-order
+    /// cores, and flash: the copies of [`Emit::each`]).
+    const TWO_PASS: bool = N == 3 && !cfg!(target_os = "none");
 
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
-    fn run<E: Emit<L, N>>(self, emit: &E) {
+    fn fill<E: Emit<L, N>>(self, emit: &E) {
         let lanes = L::LANES;
         let block = <Dim<N> as GridScratch>::COLS;
         let value = |j: usize| {
@@ -476,10 +468,29 @@ where
         for (j, r) in (0..block / lanes).zip(row[..len].chunks_exact_mut(lanes)) {
             value(j).store(r);
         }
+        emit.each(EmitRow {
+            row: &row[..len],
+            out: self.out,
+        });
+    }
+}
+
+/// The second pass of a [`ValueRow`] in two passes: what the emit stores for the noise in
+/// `row`, over the old contents of `out` (as long, whole vectors).
+struct EmitRow<'a> {
+    row: &'a [f32],
+    out: &'a mut [f32],
+}
+
+impl<L: Lane, const N: usize> EmitLoop<L, N> for EmitRow<'_> {
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn run<E: Emit<L, N>>(self, emit: &E) {
+        let lanes = L::LANES;
         for (d, r) in self
             .out
             .chunks_exact_mut(lanes)
-            .zip(row.chunks_exact(lanes))
+            .zip(self.row.chunks_exact(lanes))
         {
             emit.emit(L::load(r), L::load(d)).store(d);
         }
@@ -872,14 +883,15 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                         let full = cols / lanes;
                         let (body, dst) = out[base..base + cols].split_at_mut(full * lanes);
                         if !by_vector {
-                            emit.each(ValueRow {
+                            ValueRow {
                                 words,
                                 sums,
                                 sx: &sx[..],
                                 last,
                                 s,
                                 out: body,
-                            });
+                            }
+                            .fill(emit);
                         }
                         if !dst.is_empty() {
                             let v = full * lanes;
