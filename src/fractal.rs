@@ -359,12 +359,13 @@ impl<L: Lane, const N: usize> Emit<L, N> for Octave {
 
     /// The second pass of the 3D value rows (little more than the octave's operations)
     /// runs on [`OctaveAt`], one copy per kind (`DampedFbm`'s value term is `Fbm`'s, and
-    /// its value grid does not come here) and whether the octave is the last: 6, and no
-    /// jump table on the kind and tests of the place per vector (the 3D fBm grid's one-pass
-    /// loop had 54 instructions per vector on AVX2, 8 of them those). Copies per kind and place (12), and of the gradient loops
-    /// (16 more), took the release build of the library from 121 to 142 and 184 s. Not on
-    /// targets without an OS, where flash is scarce (on thumbv7em a program filling a 3D
-    /// fBm grid had 13 KiB more `.text` with those 28 copies, 108 -> 121 KiB).
+    /// its value grid does not come here) and whether the octave is the last: 6, so no
+    /// jump table on the kind and no test of the last octave per vector (the test of the
+    /// first octave stays: a copy per place too would double the copies). Copies of the
+    /// whole row loop per kind and place (12), and of the gradient loops (16 more), took
+    /// the release build of the library from 121 to 142 and 184 s. Not on targets without
+    /// an OS, where flash is scarce (on thumbv7em a program filling a 3D fBm grid had
+    /// 13 KiB more `.text` with those 28 copies, 108 -> 121 KiB).
     #[cfg(target_os = "none")]
     #[inline]
     fn each<B: EmitLoop<L, N>>(&self, body: B) {
