@@ -1,7 +1,9 @@
 //! Fractal sums of octaves: fBm, turbulence and ridged noise, on every path.
 
 use crate::fill::{HashSource, PointField, Points, fill_points};
-use crate::grid::{Emit, EmitLoop, GradFill, Grid, GridFill, GridScratch, grid_chunks, grid_fill};
+#[cfg(not(target_os = "none"))]
+use crate::grid::EmitLoop;
+use crate::grid::{Emit, GradFill, Grid, GridFill, GridScratch, grid_chunks, grid_fill};
 use crate::hash::offsets;
 use crate::kernel::{self, Compute, Table};
 use crate::lane::{Dim, Lane};
@@ -365,14 +367,8 @@ impl<L: Lane, const N: usize> Emit<L, N> for Octave {
     /// whole row loop per kind and place (12), and of the gradient loops (16 more), took
     /// the release build of the library from 121 to 142 and 184 s. Not on targets without
     /// an OS, where flash is scarce (on thumbv7em a program filling a 3D fBm grid had
-    /// 13 KiB more `.text` with those 28 copies, 108 -> 121 KiB).
-    #[cfg(target_os = "none")]
-    #[inline]
-    fn each<B: EmitLoop<L, N>>(&self, body: B) {
-        body.run(self);
-    }
-
-    /// (See the other cfg.)
+    /// 13 KiB more `.text` with those 28 copies, 108 -> 121 KiB), which keep the trait's
+    /// one copy.
     #[cfg(not(target_os = "none"))]
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
@@ -428,11 +424,13 @@ impl<L: Lane, const N: usize, const K: u8, const LAST: bool> Emit<L, N> for Octa
         self.0.value::<L, N>(Self::PLACE, n, old)
     }
 
-    /// (Not called: the gradient loops run on the [`Octave`].)
+    /// The [`Octave`]'s own, with its run-time kind: `K` stands for `DampedFbm` too, whose
+    /// gradient differs from `Fbm`'s. (The gradient loops do not come through
+    /// [`Emit::each`].)
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn emit_d(&self, n: L, g: [L; N], old: L, old_g: [L; N]) -> (L, [L; N]) {
-        self.0.value_d::<L, N>(Self::PLACE, n, g, old, old_g)
+        <Octave as Emit<L, N>>::emit_d(self.0, n, g, old, old_g)
     }
 }
 
