@@ -292,11 +292,11 @@ fn sign<L: Lane, S: Strategy, const C: usize>(
 
 /// Whether the kernel reads the gradient signs by [`Lane::hash_bit_to_sign`]: where `S`
 /// gives one hash per corner ([`Strategy::ONE_HASH`]) in a domain of `L` that asks for it
-/// ([`HashLanes::BYTE_SIGNS`]).
+/// in a kernel of `N` axes ([`HashLanes::byte_signs`]).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn sign_lookup<L: Lane, S: Strategy>() -> bool {
-    S::ONE_HASH && <L::Hash as HashLanes<L>>::BYTE_SIGNS
+fn sign_lookup<L: Lane, S: Strategy, const N: usize>() -> bool {
+    S::ONE_HASH && <L::Hash as HashLanes<L>>::byte_signs(N)
 }
 
 /// `a + t*(b - a)`.
@@ -370,7 +370,7 @@ pub(crate) fn noise_whole<L: Lane, S: Strategy, const N: usize>(
     off: Option<&[u32; 4]>,
 ) -> L {
     let (ax, h) = cell::<L, S, N>(p, off);
-    blend::<L, S, N>(&ax, &h, sign_lookup::<L, S>())
+    blend::<L, S, N>(&ax, &h, sign_lookup::<L, S, N>())
 }
 
 /// [`noise`] on two vectors side by side ([`Pair`]): their cells together (so that the
@@ -410,7 +410,7 @@ pub(crate) fn noise_split<L: Lane, S: Strategy, const N: usize>(
         h0[c] = h[c].0;
         h1[c] = h[c].1;
     }
-    let lookup = sign_lookup::<Pair<L>, S>();
+    let lookup = sign_lookup::<Pair<L>, S, N>();
     let v0 = blend::<L, S, N>(&a0, &h0, lookup);
     let v1 = blend::<L, S, N>(&a1, &h1, lookup);
     Pair(v0, v1)
@@ -426,7 +426,7 @@ pub(crate) fn noise_d<L: Lane, S: Strategy, const N: usize>(
     off: Option<&[u32; 4]>,
 ) -> (L, [L; N]) {
     let (ax, h) = cell::<L, S, N>(p, off);
-    let lookup = sign_lookup::<L, S>();
+    let lookup = sign_lookup::<L, S, N>();
     let v = per_corner!(corner::<L, S, N>(&ax, &h, lookup));
     let zero = L::splat(0.0);
     let mut g = [[zero; MAX_CORNERS]; N];
