@@ -281,7 +281,10 @@ impl HashLanes<Pair<F8>> for W16 {
     /// `fill4` 65.5 -> 63.0 instructions per sample (`cargo bench --bench instructions`);
     /// one vector's float hash keeps the shifts (there the four tables cost spills:
     /// `fill4_d` 173.6 -> 187.7).
-    const BYTE_SIGNS: bool = true;
+    #[inline(always)]
+    fn byte_signs(_dims: usize) -> bool {
+        true
+    }
     const JOINT: bool = true;
 
     #[inline(always)]

@@ -169,17 +169,13 @@ pub trait HashLanes<L: Lane>: Copy {
     /// fix-up, an integer in `-61..=60` congruent to the index mod 61: a domain whose steps
     /// square their argument exactly (`(v + 61)^2 = v^2 mod 61`) may, and saves the fix-up.
     const SIGNED_INDEX: bool = false;
-    /// Whether the kernel reads the gradient signs from this domain's [`bits`](Self::bits)
-    /// by [`Lane::hash_bit_to_sign`] instead of [`Lane::bit_to_sign`] (the same bits; the
-    /// faster one by count, per domain), in a kernel of `dims` axes where
-    /// [`byte_signs`](Self::byte_signs) says so.
-    const BYTE_SIGNS: bool = false;
-    /// Whether a kernel of `dims` axes reads the signs as [`BYTE_SIGNS`](Self::BYTE_SIGNS)
-    /// says: in every dimension by default.
+    /// Whether a kernel of `dims` axes reads the gradient signs from this domain's
+    /// [`bits`](Self::bits) by [`Lane::hash_bit_to_sign`] instead of [`Lane::bit_to_sign`]
+    /// (the same bits; the faster one, per domain and dimension): not by default.
     #[inline(always)]
     fn byte_signs(dims: usize) -> bool {
         let _ = dims;
-        Self::BYTE_SIGNS
+        false
     }
     /// Whether this is a pair domain that holds both halves of a [`Pair`] in one register
     /// (so that two vectors hash for about the price of one): where it is, the grid
@@ -377,19 +373,18 @@ impl HashLanes<f32> for Int16Hash {
 
 impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
     const SIGNED_INDEX: bool = <L::Hash as HashLanes<L>>::SIGNED_INDEX;
-    const BYTE_SIGNS: bool = <L::Hash as HashLanes<L>>::BYTE_SIGNS;
     /// Two domains side by side (the AVX2 lanes' 1D and 2D fills, with and without a
-    /// gradient, on `Pair<W16>`) read their signs by `vpshufb` from 2D up, by shifts in
+    /// gradient, on `Pair<W16>`) read their signs as one does from 2D up, by shifts in
     /// 1D. In 2D the shifts executed fewer instructions (`fill2` 14.38 -> 14.29 per
     /// sample, `cargo bench --bench instructions`) but ran slower: x86-64-v3 builds of
-    /// the compare bench (`COMPARE_FILTER=scat2`, Zen 3), the two alternated eight times,
-    /// medians of 4096 / 1M points 1.431 / 1.436 ns with `vpshufb` against 1.510 / 1.499
-    /// with shifts, the 3-octave fBm 4.548 / 4.646 against 4.765 / 4.913. 1D was not
-    /// timed and keeps the fewer instructions (`fill1` 5.32 -> 5.10, `fill1_d` 7.65 ->
-    /// 7.24 with shifts).
+    /// the compare bench before and after this choice (`COMPARE_FILTER=scat2`, Zen 3),
+    /// alternated six times, medians of 4096 / 1M points 1.536 / 1.518 ns with shifts
+    /// against 1.429 / 1.453 with `vpshufb`, the 3-octave fBm 4.672 / 4.796 against
+    /// 4.596 / 4.486. 1D was not timed and keeps the fewer instructions (`fill1` 5.32 ->
+    /// 5.10, `fill1_d` 7.65 -> 7.24 with shifts).
     #[inline(always)]
     fn byte_signs(dims: usize) -> bool {
-        dims >= 2 && <Self as HashLanes<Pair<L>>>::BYTE_SIGNS
+        dims >= 2 && <L::Hash as HashLanes<L>>::byte_signs(dims)
     }
 
     #[inline(always)]
