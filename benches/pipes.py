@@ -9,16 +9,19 @@ model of that CPU (`llvm-mca`), next to its instruction count.
 `--target-dir target-v3`; `--lto` builds as the compare crate's `bench-lto` profile.)
 
 For each case it runs the bench binary under callgrind with `--dump-instr=yes` (counting
-only inside the measured function, as the bench does), cuts the executed code into runs
-of consecutive instructions that executed equally often (a loop body, the per-row code of
-a grid, ...), and gives each run to `llvm-mca -mcpu=MCPU`. Per run, llvm-mca reports how
-many cycles per execution each pipe (each unit of each resource) is busy; multiplied by
-the run's execution count and summed over the runs, the busiest pipe's total is a lower
-bound on the case's cycles (under the model: no pipe does more than one operation per
-cycle), and so is the dispatch width's (uops over 6 per cycle on Zen 3). The larger of
-the two, per sample, is the `floor`. `simulated` is llvm-mca's own timing of each run
-repeated back to back, summed the same way: an estimate, not a bound. Branches are left
-out (llvm-mca cannot take their targets; on the integer side, not the vector pipes).
+only inside the measured function, as the bench does) and cuts the executed code into
+runs of consecutive instructions that executed equally often (a loop body, the per-row
+code of a grid, ...). What each instruction needs of which units (a pipe, a load unit,
+...) comes from llvm-mca on 16 independent copies of it, which its scheduler spreads over
+every unit the instruction may use; summed over the case (times the executions), that is
+work per family of interchangeable units (the four FP pipes, the two FP load/store pipes,
+...). The `floor` is the largest, over every set S of a family's units, of the work that
+only S can do over the size of S (the least time in which any assignment of the work to
+the units gets it done), or of the uops over the dispatch width (6 per cycle on Zen 3):
+a lower bound on the cycles under the model. `busiest` names the set that sets it.
+`simulated` is llvm-mca's own timing of each run repeated back to back, summed the same
+way: an estimate, not a bound. Branches are left out (llvm-mca cannot take their
+targets; they use no vector pipe).
 With `--ghz` (the clock: `cd compare && cargo bench --bench ports`, whose latency case
 takes 3 cycles per step on Zen 3), the cycles are also given in ns per sample.
 
@@ -29,7 +32,7 @@ is missing or a case counted nothing, rather than print an empty table.
 
 import argparse
 import collections
-import glob
+import itertools
 import json
 import os
 import re
@@ -184,27 +187,104 @@ def usable(text):
     return text
 
 
-def mca(tool, mcpu, lines):
-    """llvm-mca on a block: ({pipe: cycles per execution}, uops, dispatch width, simulated)."""
-    iters = 100
+def pressure(txt):
+    """The `Resource pressure per iteration` line of llvm-mca's report: {unit: cycles}."""
+    res = dict(re.findall(r"^\[([\d.]+)\]\s+-\s+(\S+)", txt, re.M))
+    m = re.search(r"Resource pressure per iteration:\n(.*)\n(.*)\n", txt)
+    heads = re.findall(r"\[([\d.]+)\]", m.group(1))
+    out = {}
+    for h, v in zip(heads, m.group(2).split()):
+        # A resource of several units is listed once per unit, `[12.0]`, `[12.1]`.
+        name = res.get(h, h) + ("." + h.split(".")[1] if "." in h else "")
+        out[name] = 0.0 if v == "-" else float(v)
+    return out
+
+
+def run_mca(tool, mcpu, lines, iters):
     run = subprocess.run([tool, f"-mcpu={mcpu}", f"-iterations={iters}"],
                          input="\n".join(lines) + "\n", capture_output=True, text=True)
     if run.returncode != 0:
         die("llvm-mca failed:\n" + run.stderr[-2000:] + "\non:\n" + "\n".join(lines[:40]))
-    txt = run.stdout
-    res = dict(re.findall(r"^\[([\d.]+)\]\s+-\s+(\S+)", txt, re.M))
-    m = re.search(r"Resource pressure per iteration:\n(.*)\n(.*)\n", txt)
-    heads = re.findall(r"\[([\d.]+)\]", m.group(1))
-    vals = m.group(2).split()
-    pipes = {}
-    for h, v in zip(heads, vals):
-        # A resource of several units is listed once per unit, `[12.0]`, `[12.1]`.
-        name = res.get(h, h) + ("." + h.split(".")[1] if "." in h else "")
-        pipes[name] = 0.0 if v == "-" else float(v)
+    return run.stdout
+
+
+def mca(tool, mcpu, lines):
+    """llvm-mca's schedule of a block repeated: (uops, dispatch width, cycles), per execution."""
+    iters = 100
+    txt = run_mca(tool, mcpu, lines, iters)
     uops = int(re.search(r"Total uOps:\s+(\d+)", txt).group(1)) / iters
     width = int(re.search(r"Dispatch Width:\s+(\d+)", txt).group(1))
     cycles = int(re.search(r"Total Cycles:\s+(\d+)", txt).group(1)) / iters
-    return pipes, uops, width, cycles
+    return uops, width, cycles
+
+
+def family(unit):
+    """The units that can stand in for one another: `Zn3FPP0`..`Zn3FPP3` are one family
+    (`Zn3FPP`), the units `.0`, `.1` of `Zn3FPP45` another."""
+    if "." in unit:
+        return unit.split(".")[0]
+    return re.sub(r"\d+$", "", unit)
+
+
+CALIBRATED = {}
+
+
+def demands(tool, mcpu, text):
+    """What one instruction needs, per family: [(family, allowed units, cycles)]. From
+    llvm-mca on 16 independent copies of it (vector destinations renamed to 8 registers,
+    vector sources to 8 others), so that its scheduler, never waiting on a chain, spreads
+    the copies over every unit the instruction may use."""
+    if text in CALIBRATED:
+        return CALIBRATED[text]
+    m = re.match(r"(\S+)\s*(.*)", text)
+    op, args = m.group(1), m.group(2)
+    parts = re.split(r",(?![^(]*\))", args) if args else []
+    regs = [x for x in parts if re.fullmatch(r"%[xyz]mm\d+", x.strip())]
+    copies = []
+    for k in range(16):
+        if len(set(r.strip() for r in regs)) <= 1 and len(regs) > 1:
+            copies.append(text)  # a zero or ones idiom (vxorps %x, %x, %x): as it is
+            continue
+        new = []
+        src = 0
+        for j, x in enumerate(parts):
+            r = re.fullmatch(r"\s*%([xyz])mm\d+\s*", x)
+            if r and j == len(parts) - 1:
+                new.append(f"%{r.group(1)}mm{k % 8}")
+            elif r:
+                new.append(f"%{r.group(1)}mm{8 + src % 8}")
+                src += 1
+            else:
+                new.append(x.strip())
+        copies.append(f"{op} {','.join(new)}" if new else op)
+    per = pressure(run_mca(tool, mcpu, copies, 50))
+    fam = collections.defaultdict(lambda: [set(), 0.0])
+    for unit, v in per.items():
+        if v > 0:
+            fam[family(unit)][0].add(unit)
+            fam[family(unit)][1] += v / 16
+    out = [(f, frozenset(u), c) for f, (u, c) in fam.items()]
+    CALIBRATED[text] = out
+    return out
+
+
+def floor_of(need):
+    """The least cycles in which the units can do `need` ({(family, allowed units): cycles}):
+    over every set S of a family's units, the work that only S can do, over |S| (a
+    fractional assignment meets all of these bounds at once, by Hall's theorem)."""
+    best, where = 0.0, ""
+    units = collections.defaultdict(set)
+    for (f, allowed) in need:
+        units[f] |= allowed
+    for f, us in units.items():
+        us = sorted(us)
+        for r in range(1, len(us) + 1):
+            for S in itertools.combinations(us, r):
+                S = set(S)
+                work = sum(c for (g, allowed), c in need.items() if g == f and allowed <= S)
+                if work / len(S) > best:
+                    best, where = work / len(S), "+".join(sorted(S))
+    return best, where
 
 
 def main():
@@ -234,7 +314,7 @@ def main():
     for case in a.cases:
         per, total, samples = counts(exe, case)
         ins, order = disassemble(exe, min(per), max(per))
-        pipe_tot = collections.Counter()
+        need = collections.Counter()
         uops_tot = 0.0
         sim_tot = 0.0
         width = 1
@@ -245,19 +325,23 @@ def main():
             covered += n * len(r)
             if not lines:
                 continue
-            pipes, uops, width, cycles = mca(tool, a.mcpu, lines)
-            for k, v in pipes.items():
-                pipe_tot[k] += n * v
+            uops, width, cycles = mca(tool, a.mcpu, lines)
+            run_need = collections.Counter()
+            for t in lines:
+                for f, allowed, c in demands(tool, a.mcpu, t):
+                    run_need[(f, allowed)] += c
+            for k, v in run_need.items():
+                need[k] += n * v
             uops_tot += n * uops
             sim_tot += n * cycles
             if a.runs and n * len(r) > total / 100:
-                busy = max(pipes, key=pipes.get)
+                pipes, busy = floor_of(run_need)
                 print(f"|   run {r[0]:#x}, {len(r)} instructions x {n} | | | "
-                      f"{max(pipes[busy], uops / width):.2f} per execution | {busy} | "
+                      f"{max(pipes, uops / width):.2f} per execution | {busy} | "
                       f"{cycles:.2f} per execution |" + (" | |" if a.ghz else ""))
-        busiest = max(pipe_tot, key=pipe_tot.get)
-        floor = max(pipe_tot[busiest], uops_tot / width)
-        which = busiest if pipe_tot[busiest] >= uops_tot / width else f"dispatch ({width} wide)"
+        pipes, busiest = floor_of(need)
+        floor = max(pipes, uops_tot / width)
+        which = busiest if pipes >= uops_tot / width else f"dispatch ({width} wide)"
         row = (f"| {case} | {total / samples:.2f} | {100 * covered / total:.1f}% | "
                f"{floor / samples:.3f} | {which} | {sim_tot / samples:.3f} |")
         if a.ghz:
