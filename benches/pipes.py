@@ -240,10 +240,12 @@ def demands(tool, mcpu, text):
     op, args = m.group(1), m.group(2)
     parts = re.split(r",(?![^(]*\))", args) if args else []
     regs = [x for x in parts if re.fullmatch(r"%[xyz]mm\d+", x.strip())]
+    # A zero or ones idiom (`vxorps %x, %x, %x`) is copied as it is.
+    idiom = len(regs) > 1 and len(set(r.strip() for r in regs)) == 1
     copies = []
     for k in range(16):
-        if len(set(r.strip() for r in regs)) <= 1 and len(regs) > 1:
-            copies.append(text)  # a zero or ones idiom (vxorps %x, %x, %x): as it is
+        if idiom:
+            copies.append(text)
             continue
         new = []
         src = 0
