@@ -369,6 +369,25 @@ fn grids_with_derivatives() {
                     &want,
                 );
             }
+            // Rows wider than a column block (512 columns in 2D where there is an OS),
+            // ending in a partial vector.
+            for w in [513usize, 1030] {
+                let g = Grid::new([w, 2])
+                    .with_step([0.05, 0.3])
+                    .with_origin([-7.0, 2.5]);
+                let mut v = vec![0.0; 2 * w];
+                let mut d = vec![vec![0.0; 2 * w]; 2];
+                let [dx, dy] = &mut d[..] else { unreachable!() };
+                n.fill_grid2_d(&g, &mut v, [dx, dy]).unwrap();
+                for i in 0..2 * w {
+                    let p = [g.coord(0, i % w), g.coord(1, i / w)];
+                    assert_out(
+                        &format!("grid2_d {w} wide, sample {i}"),
+                        &[v[i], d[0][i], d[1][i]],
+                        &reference_out(seed, &p),
+                    );
+                }
+            }
             let g2 = Grid::new([70, 4])
                 .with_step([0.1, 0.3])
                 .with_origin([-3.0, 9.0]);

@@ -200,9 +200,10 @@ fn grid_fills_match_the_reference() {
         check_grid(&random_grid::<4>(&mut rng, 12), "4D");
     }
     // Widths around the column block and lane widths; edge coordinates.
-    // (Blocks are 64 columns, 16 in 4D and 256 in 2D where there is an OS.)
+    // (Blocks are 64 columns, 16 in 4D and 512 in 2D where there is an OS.)
     for w in [
-        1usize, 7, 8, 9, 15, 16, 17, 31, 32, 33, 63, 64, 65, 129, 255, 256, 257, 513,
+        1usize, 7, 8, 9, 15, 16, 17, 31, 32, 33, 63, 64, 65, 129, 255, 256, 257, 511, 512, 513,
+        1030,
     ] {
         check_grid(
             &Grid::new([w, 3])
