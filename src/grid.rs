@@ -294,9 +294,10 @@ macro_rules! grid_scratch {
     )*};
 }
 
-// Stack: 0.5, 2 (16 where the target has an OS), 6 + 2 and 4 + 1 KiB of words (4D has 16
-// corners, so narrower blocks), and six per-column arrays of 0.25, 0.25 (2), 0.25 and
-// 0.0625 KiB. Where there is an OS (so a stack of megabytes), 2D blocks are 512 columns.
+// Stack: 0.5, 2 (16 where the target has an OS), 6 + 2 (12 + 4) and 4 + 1 KiB of words
+// (4D has 16 corners, so narrower blocks), and six per-column arrays of 0.25, 0.25 (2),
+// 0.25 (0.5) and 0.0625 KiB. Where there is an OS (so a stack of megabytes), 2D blocks
+// are 512 columns and 3D blocks 128.
 // Wider blocks mean fewer blocks per row of samples, and each block walks every row of
 // the grid once: on a 512x512 grid, 256 columns were 10% faster than 64 for values and
 // 1.5x for gradients. A grid up to 512 wide is then one block, whose rows are written one
@@ -305,7 +306,9 @@ macro_rules! grid_scratch {
 // `cd compare && COMPARE_FILTER=grid2 cargo bench --bench compare`, alternated three
 // times each: the 512x512 value grid 0.347-0.378 -> 0.319-0.339 ns per sample, in every
 // pair. 1024 columns (32 KiB of words, the size of an L1 data cache) were slower: 0.43
-// against 0.35 ns.
+// against 0.35 ns. In 3D, 128 columns against 64 (x86-64-v3, `cargo bench --bench
+// grid_widths`, alternated three times): 128^3 0.628-0.647 -> 0.587-0.600 ns, 64^3
+// (one block either way) level.
 #[cfg(target_os = "none")]
 grid_scratch! {
     1: 64, 0;
@@ -317,7 +320,7 @@ grid_scratch! {
 grid_scratch! {
     1: 64, 0;
     2: 512, 0;
-    3: 64, 512;
+    3: 128, 1024;
     4: 16, 256;
 }
 

@@ -369,8 +369,32 @@ fn grids_with_derivatives() {
                     &want,
                 );
             }
-            // Rows wider than a column block (512 columns in 2D where there is an OS),
-            // ending in a partial vector.
+            // Rows wider than a column block (512 columns in 2D and 128 in 3D where there
+            // is an OS), ending in a partial vector.
+            for w in [129usize, 262] {
+                let g = Grid::new([w, 2, 3])
+                    .with_step([0.05, 0.3, 0.2])
+                    .with_origin([-7.0, 2.5, 0.75]);
+                let len = 6 * w;
+                let mut v = vec![0.0; len];
+                let mut d = vec![vec![0.0; len]; 3];
+                let [dx, dy, dz] = &mut d[..] else {
+                    unreachable!()
+                };
+                n.fill_grid3_d(&g, &mut v, [dx, dy, dz]).unwrap();
+                for i in 0..len {
+                    let p = [
+                        g.coord(0, i % w),
+                        g.coord(1, (i / w) % 2),
+                        g.coord(2, i / (2 * w)),
+                    ];
+                    assert_out(
+                        &format!("grid3_d {w} wide, sample {i}"),
+                        &[v[i], d[0][i], d[1][i], d[2][i]],
+                        &reference_out(seed, &p),
+                    );
+                }
+            }
             for w in [513usize, 1030] {
                 let g = Grid::new([w, 2])
                     .with_step([0.05, 0.3])

@@ -200,7 +200,7 @@ fn grid_fills_match_the_reference() {
         check_grid(&random_grid::<4>(&mut rng, 12), "4D");
     }
     // Widths around the column block and lane widths; edge coordinates.
-    // (Blocks are 64 columns, 16 in 4D and 512 in 2D where there is an OS.)
+    // (Blocks are 64 columns, 16 in 4D; 512 in 2D and 128 in 3D where there is an OS.)
     for w in [
         1usize, 7, 8, 9, 15, 16, 17, 31, 32, 33, 63, 64, 65, 129, 255, 256, 257, 511, 512, 513,
         1030,
@@ -210,6 +210,14 @@ fn grid_fills_match_the_reference() {
                 .with_step([1.0 / 16.0, 0.25])
                 .with_origin([0.3, -2.0]),
             "widths",
+        );
+    }
+    for w in [63usize, 64, 65, 127, 128, 129, 200, 257] {
+        check_grid(
+            &Grid::new([w, 3, 18])
+                .with_step([1.0 / 16.0, 0.25, 1.0 / 16.0])
+                .with_origin([0.3, -2.0, 5.5]),
+            "3D widths",
         );
     }
     for &e in &edge_values() {
