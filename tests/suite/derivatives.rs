@@ -336,6 +336,37 @@ fn against_central_differences() {
     }
 }
 
+/// The value and gradient outputs that `fill` writes for grid `g` (one output and `N`
+/// gradient outputs, each one value per sample) equal the scalar `noiseN_d` of `seed` at
+/// every sample's coordinate.
+fn check_grid_d<const N: usize>(
+    what: &str,
+    seed: u32,
+    g: &Grid<N>,
+    fill: impl FnOnce(&mut [f32], [&mut [f32]; N]),
+) {
+    let len = g.len().unwrap();
+    let mut v = vec![0.0; len];
+    let mut d: [Vec<f32>; N] = core::array::from_fn(|_| vec![0.0; len]);
+    fill(&mut v, d.each_mut().map(|x| &mut x[..]));
+    for i in 0..len {
+        let mut r = i;
+        let p: [f32; N] = core::array::from_fn(|k| {
+            let t = r % g.size[k];
+            r /= g.size[k];
+            g.coord(k, t)
+        });
+        let got: Vec<f32> = core::iter::once(v[i])
+            .chain(d.iter().map(|x| x[i]))
+            .collect();
+        assert_out(
+            &format!("{what} sample {i}"),
+            &got,
+            &reference_out(seed, &p),
+        );
+    }
+}
+
 /// Grid fills with derivatives, whole and as tiles, equal the scalar `noiseN_d` at each
 /// sample's coordinate.
 #[test]
@@ -348,69 +379,26 @@ fn grids_with_derivatives() {
                 .with_step([0.21, -0.37, 0.5])
                 .with_origin([rng.coord(), 1.5, -20.0])
                 .tile([3, -7, 2], [19, 5, 3]);
-            let len = 19 * 5 * 3;
-            let mut v = vec![0.0; len];
-            let mut d = vec![vec![0.0; len]; 3];
-            let [dx, dy, dz] = &mut d[..] else {
-                unreachable!()
-            };
-            n.fill_grid3_d(&g3, &mut v, [dx, dy, dz]).unwrap();
-            for i in 0..len {
-                let p = [
-                    g3.coord(0, i % 19),
-                    g3.coord(1, (i / 19) % 5),
-                    g3.coord(2, i / 95),
-                ];
-                let want = reference_out(seed, &p);
-                let got = [v[i], d[0][i], d[1][i], d[2][i]];
-                assert_out(
-                    &format!("seed {seed} {h:?} grid3_d sample {i}"),
-                    &got,
-                    &want,
-                );
-            }
+            check_grid_d(&format!("seed {seed} {h:?} grid3_d"), seed, &g3, |v, d| {
+                n.fill_grid3_d(&g3, v, d).unwrap()
+            });
             // Rows wider than a column block (512 columns in 2D and 128 in 3D where there
             // is an OS), ending in a partial vector.
             for w in [129usize, 262] {
                 let g = Grid::new([w, 2, 3])
                     .with_step([0.05, 0.3, 0.2])
                     .with_origin([-7.0, 2.5, 0.75]);
-                let len = 6 * w;
-                let mut v = vec![0.0; len];
-                let mut d = vec![vec![0.0; len]; 3];
-                let [dx, dy, dz] = &mut d[..] else {
-                    unreachable!()
-                };
-                n.fill_grid3_d(&g, &mut v, [dx, dy, dz]).unwrap();
-                for i in 0..len {
-                    let p = [
-                        g.coord(0, i % w),
-                        g.coord(1, (i / w) % 2),
-                        g.coord(2, i / (2 * w)),
-                    ];
-                    assert_out(
-                        &format!("grid3_d {w} wide, sample {i}"),
-                        &[v[i], d[0][i], d[1][i], d[2][i]],
-                        &reference_out(seed, &p),
-                    );
-                }
+                check_grid_d(&format!("grid3_d {w} wide,"), seed, &g, |v, d| {
+                    n.fill_grid3_d(&g, v, d).unwrap()
+                });
             }
             for w in [513usize, 1030] {
                 let g = Grid::new([w, 2])
                     .with_step([0.05, 0.3])
                     .with_origin([-7.0, 2.5]);
-                let mut v = vec![0.0; 2 * w];
-                let mut d = vec![vec![0.0; 2 * w]; 2];
-                let [dx, dy] = &mut d[..] else { unreachable!() };
-                n.fill_grid2_d(&g, &mut v, [dx, dy]).unwrap();
-                for i in 0..2 * w {
-                    let p = [g.coord(0, i % w), g.coord(1, i / w)];
-                    assert_out(
-                        &format!("grid2_d {w} wide, sample {i}"),
-                        &[v[i], d[0][i], d[1][i]],
-                        &reference_out(seed, &p),
-                    );
-                }
+                check_grid_d(&format!("grid2_d {w} wide,"), seed, &g, |v, d| {
+                    n.fill_grid2_d(&g, v, d).unwrap()
+                });
             }
             let g2 = Grid::new([70, 4])
                 .with_step([0.1, 0.3])
