@@ -93,6 +93,10 @@ const CASES: &[&str] = &[
     // `compare` bench's `loop Fractal::evalN` rows), 3 octaves of lacunarity 2 as in the fBm grids.
     "2D scalar fBm 3 octaves",
     "3D scalar fBm 3 octaves",
+    // The fractal's batch fill (`Fractal::fill2` / `fill3`, the `compare` bench's `scat2`
+    // and `scat3` fBm rows), the same fractal.
+    "fill2 fBm 3 octaves",
+    "fill3 fBm 3 octaves",
     // The scalar functions in a plain loop over points (`compare`'s `loop noiseN` rows):
     // what the compiler makes of the loop (on x86 it vectorizes it), per point.
     "2D scalar loop",
@@ -163,6 +167,14 @@ fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> u
                 2 => f.eval2(x[i], y[i]),
                 _ => f.eval3(x[i], y[i], z[i]),
             };
+        }
+        return N;
+    }
+    if case.starts_with("fill") && case.ends_with(" fBm 3 octaves") {
+        let f = mnoise::Fractal::fbm(3).with_lacunarity(2.0);
+        match case.as_bytes()[4] {
+            b'2' => f.fill2(&x[..N], &y[..N], &mut out[..N]).unwrap(),
+            _ => f.fill3(&x[..N], &y[..N], &z[..N], &mut out[..N]).unwrap(),
         }
         return N;
     }

@@ -38,7 +38,7 @@ use core::arch::x86_64::{
     _mm256_cmp_ps, _mm256_cvttps_epi32, _mm256_div_ps, _mm256_floor_ps, _mm256_loadu_ps,
     _mm256_loadu_si256, _mm256_mul_ps, _mm256_or_si256, _mm256_set1_epi32, _mm256_set1_ps,
     _mm256_sll_epi32, _mm256_srl_epi32, _mm256_storeu_ps, _mm256_storeu_si256, _mm256_sub_ps,
-    _mm256_xor_ps, _mm256_add_epi16, _mm256_mulhi_epu16, _mm256_mullo_epi16, _mm256_packs_epi32,
+    _mm256_xor_ps, _mm256_add_epi16, _mm256_cmpgt_epi16, _mm256_packus_epi32, _mm256_mulhi_epu16, _mm256_mullo_epi16, _mm256_packs_epi32,
     _mm256_set1_epi16, _mm256_setzero_si256, _mm256_shuffle_epi8, _mm256_slli_epi32, _mm256_srli_epi16, _mm256_sub_epi16,
     _mm256_unpackhi_epi16, _mm256_unpacklo_epi16, _mm256_i32gather_epi32, _mm256_max_epi32, _mm256_min_epi32,
     _mm256_max_ps, _mm256_min_ps, _mm256_round_ps, _MM_FROUND_NO_EXC, _MM_FROUND_TO_NEAREST_INT,
@@ -46,7 +46,8 @@ use core::arch::x86_64::{
 use core::ops::{Add, Div, Mul, Sub};
 
 use crate::lane::{
-    Dispatched, FloatHash, HashLanes, Isa, Job, Lane, MOD61_MUL, MOD61_SHIFT, Pair, SIGN,
+    Dispatched, FloatHash, HashLanes, INV61, Isa, Job, Lane, MOD61_MUL, MOD61_SHIFT, Pair, ROUND,
+    SIGN,
 };
 
 /// 8 `f32` lanes in one AVX register.
@@ -303,6 +304,74 @@ impl HashLanes<Pair<F8>> for W16 {
         // SAFETY: see the module docs (W16 values exist only inside the AVX2 entry).
         W16(unsafe { step16(i.0, o, h.0) })
     }
+    /// In 2D, the kernel's signed index `r = l - 61q` (`kernel::axis_r`) in 16-bit
+    /// wrapping arithmetic, as [`Int16Hash::index_at`](crate::lane::Int16Hash) computes it:
+    /// from the integer floor (`vcvttps2dq` of the clamped floor, exact) and the low 16
+    /// bits of the quotient's rounding sum `l/61 + 1.5 * 2^23` (the integer that
+    /// `axis_r`'s `vroundps` gives; `1.5 * 2^23` has none of its bits there), then packed as
+    /// [`index`](HashLanes::index) packs. So the same index, with no float operation after
+    /// the quotient: the float route (`l - 61q` by a multiplication and a subtraction, then
+    /// the conversion) had five dependent operations there. A seed's offset as
+    /// `kernel::shift` adds it (61 off from 33 up). In 3D and 4D the float route: the
+    /// integer one ran slower there (`cd compare && COMPARE_FILTER=scat COMPARE_IMPL="AVX2
+    /// cap" cargo bench --bench compare`, x86-64-v3, Zen 3, README "Lookup vs compute").
+    #[inline(always)]
+    fn index_at(i: Pair<F8>, x: Pair<F8>, o: Option<u32>, dims: usize) -> Self {
+        if dims != 2 {
+            return Self::index(i);
+        }
+        // The low 16 bits of `r` in each dword, the others 0.
+        #[inline(always)]
+        fn low(x: F8) -> __m256i {
+            // (The floor and clamp of `axis_r`, so computed once.)
+            let l = x.fraction_and_floor().1;
+            // SAFETY: see the module docs. `l` is an integer within +-2^24, so its
+            // conversion is exact; `|l / 61| < 2^22`, so the sum rounds it to an integer.
+            unsafe {
+                let q = _mm256_add_ps(
+                    _mm256_mul_ps(l.0, _mm256_set1_ps(INV61)),
+                    _mm256_set1_ps(ROUND),
+                );
+                let r = _mm256_sub_epi16(
+                    _mm256_cvttps_epi32(l.0),
+                    _mm256_mullo_epi16(_mm256_castps_si256(q), _mm256_set1_epi16(61)),
+                );
+                _mm256_and_si256(r, _mm256_set1_epi32(0xFFFF))
+            }
+        }
+        // SAFETY: see the module docs. Each dword is below 2^16, which the unsigned
+        // saturating pack keeps.
+        let r = unsafe { _mm256_packus_epi32(low(x.0), low(x.1)) };
+        W16(match o {
+            // `r + o` in -33..=92 (`o <= 60`).
+            // SAFETY: see the module docs.
+            Some(o) => unsafe {
+                let v = _mm256_add_epi16(r, _mm256_set1_epi16(o as i16));
+                let wrap = _mm256_and_si256(
+                    _mm256_cmpgt_epi16(v, _mm256_set1_epi16(32)),
+                    _mm256_set1_epi16(61),
+                );
+                _mm256_sub_epi16(v, wrap)
+            },
+            None => r,
+        })
+    }
+    /// `v*v` reduced only by `64 = 3 (mod 61)`, as
+    /// [`Int16Hash::first`](crate::lane::Int16Hash): `vv - 61 (vv >> 6)`, a shift, a
+    /// multiply and a subtraction, where the exact step has a multiply-high before them.
+    /// For `|v| = |i + o| <= 33` (the kernel's indices, `-33..=32`) `vv <= 1089` and the
+    /// result is at most 114, so the next step's `v` lies in `-33..=147`, whose square is
+    /// exact in 16 bits, where [`MOD61_MUL`]'s reduction is exact.
+    #[inline(always)]
+    fn first(i: Self, o: u32) -> Self {
+        // SAFETY: see the module docs (W16 values exist only inside the AVX2 entry).
+        unsafe {
+            let v = _mm256_add_epi16(i.0, _mm256_set1_epi16(o as i16));
+            let vv = _mm256_mullo_epi16(v, v);
+            let t = _mm256_srli_epi16::<6>(vv);
+            W16(_mm256_sub_epi16(vv, _mm256_mullo_epi16(t, _mm256_set1_epi16(61))))
+        }
+    }
     #[inline(always)]
     fn bits(self) -> (B8, B8) {
         unsafe {
@@ -380,8 +449,8 @@ fn entry<J: Job<Avx2>>(job: J) {
 #[cfg(test)]
 mod tests {
     extern crate std;
-    use super::{Avx2, F8};
-    use crate::lane::{Dispatched, Job, Lane, Pair, hash_check};
+    use super::{Avx2, F8, W16};
+    use crate::lane::{Dispatched, HashLanes, Job, Lane, Pair, hash_check};
     use std::vec::Vec;
 
     /// [`hash_check::run`] inside the AVX2 entry: one vector (the float hash) and two side
@@ -425,6 +494,151 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    /// [`W16::index_at`] against [`W16::index`] of the kernel's signed index
+    /// (`kernel::axis_r`), inside the AVX2 entry, for 2D: each pair `(index, index_at)` of
+    /// 16-bit lanes, without a seed's offset and with each of `OFFSETS` (the kernel's own
+    /// index then shifted by the test itself).
+    struct IndexAt<'a>(&'a [f32], &'a mut Vec<(f32, i16, i16)>);
+
+    const OFFSETS: [u32; 5] = [1, 7, 32, 33, 60];
+
+    impl Job<Avx2> for IndexAt<'_> {
+        #[inline(always)]
+        fn run(self) {
+            for c in self.0.chunks_exact(16) {
+                let x = Pair(F8::load(&c[..8]), F8::load(&c[8..]));
+                let r = crate::kernel::axis_r(x, 2).1;
+                let mut rs = [0f32; 16];
+                r.store(&mut rs);
+                let lanes = |w: W16| {
+                    let (a, b) = w.bits();
+                    let mut v = [0u32; 16];
+                    F8::store_bits(a, &mut v[..8]);
+                    F8::store_bits(b, &mut v[8..]);
+                    v.map(|u| u as u16 as i16)
+                };
+                let want = lanes(W16::index(r));
+                let got = lanes(W16::index_at(r, x, None, 2));
+                for k in 0..16 {
+                    self.1.push((c[k], want[k], got[k]));
+                }
+                for o in OFFSETS {
+                    let got = lanes(W16::index_at(r, x, Some(o), 2));
+                    for k in 0..16 {
+                        // `kernel::shift` of the signed index: 61 off from 33 up.
+                        let v = rs[k] as i16 + o as i16;
+                        let want = if v >= 33 { v - 61 } else { v };
+                        self.1.push((c[k], want, got[k]));
+                    }
+                }
+            }
+        }
+    }
+
+    /// The coordinates of [`avx2_index_at_every_kind`]: every integer near zero with
+    /// fractions, every multiple of 61 and its neighbours up to `+-2^24`, the ends, huge and
+    /// non-finite values; padded to whole pairs of vectors.
+    fn index_coordinates() -> Vec<f32> {
+        let clamp = crate::lane::CLAMP as i64;
+        let mut c = Vec::new();
+        for l in -20_000..=20_000 {
+            for frac in [0.0f32, 0.25, 0.5, 0.75, 1.0 - f32::EPSILON / 2.0] {
+                c.push(l as f32 + frac);
+            }
+        }
+        let mut k = -clamp / 61 - 1;
+        while k * 61 <= clamp + 61 {
+            for d in [-32, -31, -30, -1, 0, 1, 30, 31, 32] {
+                let l = k * 61 + d;
+                if l.abs() <= clamp {
+                    c.push(l as f32);
+                }
+            }
+            k += 1;
+        }
+        c.extend([
+            crate::lane::CLAMP,
+            -crate::lane::CLAMP,
+            8_388_607.5,
+            -8_388_607.5,
+            1e30,
+            -1e30,
+            f32::MAX,
+            f32::MIN,
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ]);
+        while c.len() % 16 != 0 {
+            c.push(0.5);
+        }
+        c
+    }
+
+    /// The 2D index by the integer route equals the kernel's float one on every kind of
+    /// coordinate, with and without a seed's offsets (so the 2D fills' bits do not depend
+    /// on the route; the conformance tests check them too).
+    #[test]
+    fn avx2_index_at_every_kind() {
+        let c = index_coordinates();
+        let mut got = Vec::new();
+        if Avx2::try_run(IndexAt(&c, &mut got)).is_some() {
+            return not_run("the AVX2 2D index");
+        }
+        assert_eq!(got.len(), c.len() * (1 + OFFSETS.len()));
+        for (c, want, got) in got {
+            assert_eq!(got, want, "index_at({c:e})");
+            assert!((-33..=32).contains(&got), "index_at({c:e}) = {got}");
+        }
+    }
+
+    /// [`W16::first`] on every index the kernel gives (`-33..=32`) and both corner
+    /// offsets, then [`W16::step`] on every such index and offset after it, inside the AVX2
+    /// entry: `(r, o, first, s, o2, step)` for each.
+    struct First<'a>(&'a mut Vec<(i32, u32, u32, i32, u32, u32)>);
+
+    impl Job<Avx2> for First<'_> {
+        #[inline(always)]
+        fn run(self) {
+            let splat = |v: i32| W16::index(Pair(F8::splat(v as f32), F8::splat(v as f32)));
+            let lane0 = |w: W16| {
+                let mut v = [0u32; 8];
+                F8::store_bits(w.bits().0, &mut v);
+                v[0]
+            };
+            for r in -33..=32 {
+                for o in 0..=1 {
+                    let h = W16::first(splat(r), o);
+                    for s in -33..=32 {
+                        for o2 in 0..=1 {
+                            let step = W16::step(splat(s), o2, h);
+                            self.0.push((r, o, lane0(h), s, o2, lane0(step)));
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// `first` leaves the reduction to the next step, which gives the reference chain
+    /// (the indices mod 61) for every argument; its own result is congruent to `P(r + o)`
+    /// and at most 114.
+    #[test]
+    fn avx2_first_step_every_index() {
+        let mut got = Vec::new();
+        if Avx2::try_run(First(&mut got)).is_some() {
+            return not_run("the AVX2 first chain step");
+        }
+        assert_eq!(got.len(), 66 * 2 * 66 * 2);
+        for (r, o, h, s, o2, step) in got {
+            let ph = crate::hash::perm(r.rem_euclid(61) as u32 + o);
+            assert!(h <= 114, "first({r}, {o}) = {h}");
+            assert_eq!(h % 61, ph, "first({r}, {o})");
+            let want = crate::hash::perm(s.rem_euclid(61) as u32 + o2 + ph);
+            assert_eq!(step, want, "step({s}, {o2}, first({r}, {o}))");
         }
     }
 

@@ -178,7 +178,7 @@ impl Strategy for Compute {
         let mut ix = [L::Hash::zero(); N];
         for k in 0..N {
             ix[k] = match at {
-                Some((x, off)) => L::Hash::index_at(i[k], x[k], off.map(|o| o[k])),
+                Some((x, off)) => L::Hash::index_at(i[k], x[k], off.map(|o| o[k]), N),
                 None => L::Hash::index(i[k]),
             };
         }
@@ -587,12 +587,12 @@ mod tests {
             want,
             "signed index of {c:e}"
         );
-        let (at, of_r) = (Int16Hash::index_at(r, c, None), Int16Hash::index(r));
+        let (at, of_r) = (Int16Hash::index_at(r, c, None, 2), Int16Hash::index(r));
         assert_eq!(at.bits(), of_r.bits(), "Int16Hash::index_at({c:e})");
         // Shifted by every seed offset, as the kernel shifts `r`.
         for o in [1, 7, 32, 33, 60] {
             let s = shift::<f32, Compute>(r, o);
-            let at = Int16Hash::index_at(s, c, Some(o)).bits() as u16 as i16;
+            let at = Int16Hash::index_at(s, c, Some(o), 2).bits() as u16 as i16;
             assert_eq!(f32::from(at), s, "Int16Hash::index_at({c:e}, {o})");
         }
     }

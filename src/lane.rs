@@ -194,10 +194,11 @@ pub trait HashLanes<L: Lane>: Copy {
     /// offset `o` where there is one (`i` is the shifted index; a signed one lies in
     /// `-33..=32`: `kernel::axis_r`, `kernel::shift`): `index(i)` by default. A domain may
     /// compute the same index mod 61, in the same range, from `x` and `o` by a shorter
-    /// route (the scalar lane's [`Int16Hash`]: from the integer floor, beside the float one).
+    /// route (the scalar lane's [`Int16Hash`]: from the integer floor, beside the float one),
+    /// and may choose by the kernel's number of axes `dims`.
     #[inline(always)]
-    fn index_at(i: L, x: L, o: Option<u32>) -> Self {
-        let _ = (x, o);
+    fn index_at(i: L, x: L, o: Option<u32>, dims: usize) -> Self {
+        let _ = (x, o, dims);
         Self::index(i)
     }
     /// The first step of a chain of two or more from indices of [`index_at`](Self::index_at),
@@ -340,8 +341,8 @@ impl HashLanes<f32> for Int16Hash {
     /// 2^23`) was four dependent operations after the float floor.
     #[cfg(target_feature = "sse2")]
     #[inline(always)]
-    fn index_at(i: f32, x: f32, o: Option<u32>) -> Self {
-        let _ = i;
+    fn index_at(i: f32, x: f32, o: Option<u32>, dims: usize) -> Self {
+        let _ = (i, dims);
         let (c, l) = clamped_floor(x);
         let q = ((c * INV61) + ROUND).to_bits() as u16;
         let r = (l as u16).wrapping_sub(q.wrapping_mul(61));
@@ -400,10 +401,10 @@ impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
         Pair(L::Hash::step(i.0, o, h.0), L::Hash::step(i.1, o, h.1))
     }
     #[inline(always)]
-    fn index_at(i: Pair<L>, x: Pair<L>, o: Option<u32>) -> Self {
+    fn index_at(i: Pair<L>, x: Pair<L>, o: Option<u32>, dims: usize) -> Self {
         Pair(
-            L::Hash::index_at(i.0, x.0, o),
-            L::Hash::index_at(i.1, x.1, o),
+            L::Hash::index_at(i.0, x.0, o, dims),
+            L::Hash::index_at(i.1, x.1, o, dims),
         )
     }
     #[inline(always)]
