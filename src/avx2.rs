@@ -310,11 +310,12 @@ impl HashLanes<Pair<F8>> for W16 {
     /// bits of the quotient's rounding sum `l/61 + 1.5 * 2^23` (the integer that
     /// `axis_r`'s `vroundps` gives; `1.5 * 2^23` has none of its bits there), then packed as
     /// [`index`](HashLanes::index) packs. So the same index, with no float operation after
-    /// the quotient: the float route (`l - 61q` by a multiplication and a subtraction, then
-    /// the conversion) had five dependent operations there. A seed's offset as
+    /// the quotient: the float route has three there (`l - 61q` by a multiplication and a
+    /// subtraction, then the conversion), the integer one a 16-bit multiply, a subtraction
+    /// and a mask, with the floor's conversion beside them. A seed's offset as
     /// `kernel::shift` adds it (61 off from 33 up). In 3D and 4D the float route: the
     /// integer one ran slower there (`cd compare && COMPARE_FILTER=scat COMPARE_IMPL="AVX2
-    /// cap" cargo bench --bench compare`, x86-64-v3, Zen 3, README "Lookup vs compute").
+    /// cap" cargo bench --bench compare`, x86-64-v3, Zen 3, docs/performance-zen3.md).
     #[inline(always)]
     fn index_at(i: Pair<F8>, x: Pair<F8>, o: Option<u32>, dims: usize) -> Self {
         if dims != 2 {
