@@ -539,41 +539,13 @@ mod tests {
         }
     }
 
-    /// The coordinates of [`avx2_index_at_every_kind`]: every integer near zero with
-    /// fractions, every multiple of 61 and its neighbours up to `+-2^24`, the ends, huge and
-    /// non-finite values; padded to whole pairs of vectors.
+    /// The coordinates of [`avx2_index_at_every_kind`]: the kernel's index tests' (with
+    /// more neighbours of the multiples of 61, where the quotient's rounding turns), the
+    /// non-finite values, padded to whole pairs of vectors.
     fn index_coordinates() -> Vec<f32> {
-        let clamp = crate::lane::CLAMP as i64;
-        let mut c = Vec::new();
-        for l in -20_000..=20_000 {
-            for frac in [0.0f32, 0.25, 0.5, 0.75, 1.0 - f32::EPSILON / 2.0] {
-                c.push(l as f32 + frac);
-            }
-        }
-        let mut k = -clamp / 61 - 1;
-        while k * 61 <= clamp + 61 {
-            for d in [-32, -31, -30, -1, 0, 1, 30, 31, 32] {
-                let l = k * 61 + d;
-                if l.abs() <= clamp {
-                    c.push(l as f32);
-                }
-            }
-            k += 1;
-        }
-        c.extend([
-            crate::lane::CLAMP,
-            -crate::lane::CLAMP,
-            8_388_607.5,
-            -8_388_607.5,
-            1e30,
-            -1e30,
-            f32::MAX,
-            f32::MIN,
-            f32::NAN,
-            f32::INFINITY,
-            f32::NEG_INFINITY,
-        ]);
-        while c.len() % 16 != 0 {
+        let mut c = crate::kernel::test_inputs::index_coordinates(&[-32, -31, -30, -1, 0, 1, 30, 31, 32]);
+        c.extend([f32::NAN, f32::INFINITY, f32::NEG_INFINITY]);
+        while !c.len().is_multiple_of(16) {
             c.push(0.5);
         }
         c

@@ -528,6 +528,48 @@ pub(crate) fn interpolate_carry<L: Lane, const N: usize, const D: bool>(
     (v[0], grad)
 }
 
+/// Test inputs shared by the lattice index tests of the kernel and of the lane modules.
+#[cfg(test)]
+pub(crate) mod test_inputs {
+    extern crate std;
+    use crate::lane::CLAMP;
+    use std::vec::Vec;
+
+    /// The finite coordinates of the lattice index tests: every integer near zero with
+    /// fractions, every multiple of 61 offset by each of `near` up to `+-2^24`, the
+    /// clamp's ends and huge values.
+    pub(crate) fn index_coordinates(near: &[i64]) -> Vec<f32> {
+        let clamp = CLAMP as i64;
+        let mut c = Vec::new();
+        for l in -20_000..=20_000 {
+            for frac in [0.0f32, 0.25, 0.5, 0.75, 1.0 - f32::EPSILON / 2.0] {
+                c.push(l as f32 + frac);
+            }
+        }
+        let mut k = -clamp / 61 - 1;
+        while k * 61 <= clamp + 61 {
+            for d in near {
+                let l = k * 61 + d;
+                if l.abs() <= clamp {
+                    c.push(l as f32);
+                }
+            }
+            k += 1;
+        }
+        c.extend([
+            CLAMP,
+            -CLAMP,
+            1e30,
+            -1e30,
+            f32::MAX,
+            f32::MIN,
+            8_388_607.5,
+            -8_388_607.5,
+        ]);
+        c
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -617,31 +659,7 @@ mod tests {
     /// near zero, every multiple of 61 and its neighbours up to +-2^24, and the ends.
     #[test]
     fn lattice_index_mod61() {
-        for l in -20_000..=20_000 {
-            for frac in [0.0f32, 0.25, 0.5, 0.75, 1.0 - f32::EPSILON / 2.0] {
-                check_index(l as f32 + frac);
-            }
-        }
-        let mut k = -(CLAMP as i64) / 61 - 1;
-        while k * 61 <= CLAMP as i64 + 61 {
-            for d in [-1, 0, 1] {
-                let l = k * 61 + d;
-                if l.abs() <= CLAMP as i64 {
-                    check_index(l as f32);
-                }
-            }
-            k += 1;
-        }
-        for c in [
-            CLAMP,
-            -CLAMP,
-            1e30,
-            -1e30,
-            f32::MAX,
-            f32::MIN,
-            8_388_607.5,
-            -8_388_607.5,
-        ] {
+        for c in super::test_inputs::index_coordinates(&[-1, 0, 1]) {
             check_index(c);
         }
         // Non-finite coordinates still give an index in range (the value is NaN).
