@@ -79,6 +79,12 @@ pub(crate) trait Kind: Copy + 'static {
     type Hash: HashLanes<F16<Self>>;
     /// The hash of two vectors side by side.
     type PairHash: HashLanes<Pair<F16<Self>>>;
+    /// [`Lane::ahead`] for these lanes.
+    #[inline(always)]
+    fn ahead(vectors: usize, dims: usize) -> bool {
+        let _ = (vectors, dims);
+        false
+    }
 }
 
 dispatch_cfg! {
@@ -90,6 +96,10 @@ dispatch_cfg! {
         impl Kind for Bw {
             type Hash = Y16;
             type PairHash = W32;
+            #[inline(always)]
+            fn ahead(vectors: usize, dims: usize) -> bool {
+                vectors == 2 && (dims == 2 || dims == 3)
+            }
         }
     } else {}
 }
@@ -142,6 +152,10 @@ impl<K: Kind> Lane for F16<K> {
     type Bits = B16;
     type Hash = K::Hash;
     type PairHash = K::PairHash;
+    #[inline(always)]
+    fn ahead(vectors: usize, dims: usize) -> bool {
+        K::ahead(vectors, dims)
+    }
 
     #[inline(always)]
     fn splat(v: f32) -> Self {

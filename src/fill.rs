@@ -147,8 +147,26 @@ pub(crate) fn lens<const G: usize>(grads: &[&mut [f32]; G]) -> [usize; G] {
 /// inlined into the `#[target_feature]` entry function for its intrinsics to be inlined.
 /// (Small closures, such as the grids' coordinate functions, are left to the inliner; a
 /// call left out of line would show in `cargo bench --bench instructions`.)
-pub(crate) trait PointField<L, const N: usize, const G: usize> {
+pub(crate) trait PointField<L: Lane, const N: usize, const G: usize> {
     fn eval(&self, p: [L; N]) -> (L, [L; G]);
+    /// Whether [`fill_points`] hashes one vector ahead: the corner hashes of the next
+    /// vector ([`hashes`](Self::hashes)) before the value of this one from its hashes
+    /// ([`eval_ahead`](Self::eval_ahead)), so that the next vector's hash chains, the
+    /// kernel's longest, run beside this one's blend. Not by default.
+    const AHEAD: bool = false;
+    /// The corner hashes of `p`'s cell (where [`AHEAD`](Self::AHEAD)).
+    #[inline(always)]
+    fn hashes(&self, p: [L; N]) -> [L::Bits; kernel::MAX_CORNERS] {
+        let _ = p;
+        [L::splat(0.0).to_bits(); kernel::MAX_CORNERS]
+    }
+    /// [`eval`](Self::eval) at `p` from `h`, the [`hashes`](Self::hashes) of `p` (where
+    /// [`AHEAD`](Self::AHEAD)).
+    #[inline(always)]
+    fn eval_ahead(&self, p: [L; N], h: &[L::Bits; kernel::MAX_CORNERS]) -> (L, [L; G]) {
+        let _ = h;
+        self.eval(p)
+    }
 }
 
 /// The noise itself, with hash strategy `S`, a seed's lattice offsets and, with `D`, its
@@ -184,6 +202,17 @@ impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointFiel
     fn eval(&self, p: [L; N]) -> (L, [L; 0]) {
         (kernel::noise::<L, S, N>(p, self.off()), [])
     }
+    const AHEAD: bool = S::AHEAD;
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn hashes(&self, p: [L; N]) -> [L::Bits; kernel::MAX_CORNERS] {
+        kernel::hashes::<L, S, N>(p, self.off())
+    }
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn eval_ahead(&self, p: [L; N], h: &[L::Bits; kernel::MAX_CORNERS]) -> (L, [L; 0]) {
+        (kernel::noise_ahead::<L, S, N>(p, h), [])
+    }
 }
 
 impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointField<L, N, N>
@@ -200,11 +229,11 @@ impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointFiel
 /// padded with zeros and only its real lanes are written. Lengths must have been checked.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-pub(crate) fn fill_points<L: Lane, const N: usize, const G: usize>(
+pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const G: usize>(
     inputs: [&[f32]; N],
     out: &mut [f32],
     grads: &mut [&mut [f32]; G],
-    field: &impl PointField<L, N, G>,
+    field: &F,
 ) {
     // The tail's buffers hold one vector (a build error, not a short buffer, otherwise).
     const { assert!(L::LANES <= MAX_LANES) };
@@ -220,6 +249,34 @@ pub(crate) fn fill_points<L: Lane, const N: usize, const G: usize>(
     }
     let grads = grads.each_mut().map(|g| &mut g[..n]);
     let mut i = 0;
+    if F::AHEAD && L::ahead(1, N) && n >= w {
+        // The hashes of the vector at `i` come from the iteration before (the first from
+        // here); each iteration hashes the next vector (the last one hashes its own again,
+        // so that the loop has one body), then blends its own.
+        let mut p = [L::splat(0.0); N];
+        for k in 0..N {
+            p[k] = L::load(&inputs[k][..w]);
+        }
+        let mut h = field.hashes(p);
+        while i + w <= n {
+            let j = if i + 2 * w <= n { i + w } else { i };
+            let mut q = [L::splat(0.0); N];
+            for k in 0..N {
+                q[k] = L::load(&inputs[k][j..j + w]);
+            }
+            let next = field.hashes(q);
+            for k in 0..N {
+                p[k] = L::load(&inputs[k][i..i + w]);
+            }
+            let (v, g) = field.eval_ahead(p, &h);
+            v.store(&mut out[i..i + w]);
+            for k in 0..G {
+                g[k].store(&mut grads[k][i..i + w]);
+            }
+            h = next;
+            i += w;
+        }
+    }
     while i + w <= n {
         let mut p = [L::splat(0.0); N];
         for k in 0..N {
@@ -285,25 +342,25 @@ macro_rules! noise_points {
                 let off = self.off;
                 let seeded = kernel::seed_offsets(&off).is_some();
                 match (self.hash, seeded) {
-                    (HashSource::Compute, false) => fill_points::<L, N, _>(
+                    (HashSource::Compute, false) => fill_points::<L, _, N, _>(
                         inputs,
                         out,
                         grads,
                         &NoiseField::<Compute, false, $d>::new(off),
                     ),
-                    (HashSource::Compute, true) => fill_points::<L, N, _>(
+                    (HashSource::Compute, true) => fill_points::<L, _, N, _>(
                         inputs,
                         out,
                         grads,
                         &NoiseField::<Compute, true, $d>::new(off),
                     ),
-                    (HashSource::Table, false) => fill_points::<L, N, _>(
+                    (HashSource::Table, false) => fill_points::<L, _, N, _>(
                         inputs,
                         out,
                         grads,
                         &NoiseField::<Table, false, $d>::new(off),
                     ),
-                    (HashSource::Table, true) => fill_points::<L, N, _>(
+                    (HashSource::Table, true) => fill_points::<L, _, N, _>(
                         inputs,
                         out,
                         grads,

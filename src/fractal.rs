@@ -670,13 +670,13 @@ macro_rules! fractal_points {
                 // The normalization once per call, not once per vector.
                 let scale = f.scale(N);
                 match f.hash {
-                    HashSource::Compute => fill_points::<L, N, _>(
+                    HashSource::Compute => fill_points::<L, _, N, _>(
                         inputs,
                         out,
                         grads,
                         &FractalField::<Compute, $d>::new(f, scale),
                     ),
-                    HashSource::Table => fill_points::<L, N, _>(
+                    HashSource::Table => fill_points::<L, _, N, _>(
                         inputs,
                         out,
                         grads,

@@ -38,8 +38,11 @@ macro_rules! per_corner {
 pub(crate) use per_corner;
 
 /// Per-axis terms of one coordinate.
+///
+/// (`pub` in this private module, like [`Strategy`], so that `Lane::blend_kernel` can name
+/// it; nothing outside the crate can.)
 #[derive(Clone, Copy)]
-pub(crate) struct Axis<L> {
+pub struct Axis<L> {
     /// Distance to the lower lattice plane, `c - floor(c)`.
     pub(crate) f: L,
     /// Distance to the upper lattice plane, `f - 1`.
@@ -116,6 +119,11 @@ pub trait Strategy {
     /// Whether [`corners`](Self::corners) gives one hash per corner in `0..=60` in the
     /// low bits of its lanes (so its signs may be read by [`Lane::hash_bit_to_sign`]).
     const ONE_HASH: bool;
+    /// Whether the value fills may hash one vector ahead with this strategy, where the
+    /// lanes ask for it ([`Lane::ahead`]): the compute's chains are long enough to gain;
+    /// the gathers were level or slower (AVX2 3D, AVX-512 3D; `cd compare &&
+    /// COMPARE_FILTER=sources cargo bench --bench compare`, docs/performance-zen5.md).
+    const AHEAD: bool;
 
     /// The hashes of the `2^N` corners of the cell with lattice indices `i` (each in
     /// `0..=60`; in `-61..=60` where [`signed_index`](Self::signed_index)). Corner `c` has
@@ -140,6 +148,7 @@ pub(crate) enum Compute {}
 impl Strategy for Compute {
     const BASE: [u32; MAX_CORNERS] = [0; MAX_CORNERS];
     const ONE_HASH: bool = true;
+    const AHEAD: bool = true;
 
     #[inline(always)]
     fn signed_index<L: Lane>() -> bool {
@@ -193,6 +202,7 @@ pub(crate) enum Table {}
 impl Strategy for Table {
     const BASE: [u32; MAX_CORNERS] = [0, 4, 8, 12, 0, 4, 8, 12, 0, 4, 8, 12, 0, 4, 8, 12];
     const ONE_HASH: bool = false;
+    const AHEAD: bool = false;
 
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
@@ -370,15 +380,12 @@ pub(crate) fn noise_whole<L: Lane, S: Strategy, const N: usize>(
     off: Option<&[u32; 4]>,
 ) -> L {
     let (ax, h) = cell::<L, S, N>(p, off);
-    blend::<L, S, N>(&ax, &h, sign_lookup::<L, S, N>())
+    blend_whole::<L, S, N>(&ax, &h)
 }
 
 /// [`noise`] on two vectors side by side ([`Pair`]): their cells together (so that the
 /// hash runs in `L`'s pair domain, the AVX2 and SSE2 lanes' 16-bit lanes), then each half
-/// blended on its own, so that one half's corner values are live at a time, not both.
-/// The operations are those of [`noise_whole`] on each half, so are the bits. With the
-/// AVX2 lanes, fewer stack spills: `fill3` 37.4 to 36.4 instructions per sample, `fill2`
-/// 17.5 to 16.9 (`cargo bench --bench instructions`).
+/// blended on its own ([`blend_split`]).
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 pub(crate) fn noise_split<L: Lane, S: Strategy, const N: usize>(
@@ -386,6 +393,31 @@ pub(crate) fn noise_split<L: Lane, S: Strategy, const N: usize>(
     off: Option<&[u32; 4]>,
 ) -> Pair<L> {
     let (ax, h) = cell::<Pair<L>, S, N>(p, off);
+    blend_split::<L, S, N>(&ax, &h)
+}
+
+/// The value of one vector from its cell's axis terms and corner hashes ([`blend`] with
+/// the kernel's choice of sign reading).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+pub(crate) fn blend_whole<L: Lane, S: Strategy, const N: usize>(
+    ax: &[Axis<L>; N],
+    h: &[L::Bits; MAX_CORNERS],
+) -> L {
+    blend::<L, S, N>(ax, h, sign_lookup::<L, S, N>())
+}
+
+/// The value of two vectors side by side ([`Pair`]) from their cells' axis terms and
+/// corner hashes: each half blended on its own, so that one half's corner values are live
+/// at a time, not both. The operations are those of [`blend_whole`] on each half, so are
+/// the bits. With the AVX2 lanes, fewer stack spills: `fill3` 37.4 to 36.4 instructions
+/// per sample, `fill2` 17.5 to 16.9 (`cargo bench --bench instructions`).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+pub(crate) fn blend_split<L: Lane, S: Strategy, const N: usize>(
+    ax: &[Axis<Pair<L>>; N],
+    h: &[<Pair<L> as Lane>::Bits; MAX_CORNERS],
+) -> Pair<L> {
     let mut a0 = [Axis::zero(); N];
     let mut a1 = [Axis::zero(); N];
     for k in 0..N {
@@ -414,6 +446,33 @@ pub(crate) fn noise_split<L: Lane, S: Strategy, const N: usize>(
     let v0 = blend::<L, S, N>(&a0, &h0, lookup);
     let v1 = blend::<L, S, N>(&a1, &h1, lookup);
     Pair(v0, v1)
+}
+
+/// The corner hashes of the cell of `p` (laid out as `S` lays them out), with a seed's
+/// lattice offsets `off`: the first half of [`noise`], for fills that hash one vector
+/// ahead ([`noise_ahead`]).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+pub(crate) fn hashes<L: Lane, S: Strategy, const N: usize>(
+    p: [L; N],
+    off: Option<&[u32; 4]>,
+) -> [L::Bits; MAX_CORNERS] {
+    cell::<L, S, N>(p, off).1
+}
+
+/// [`noise`] at `p` from the corner hashes of its cell ([`hashes`] of `p` with the same
+/// offsets): the same operations, so the same bits.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+pub(crate) fn noise_ahead<L: Lane, S: Strategy, const N: usize>(
+    p: [L; N],
+    h: &[L::Bits; MAX_CORNERS],
+) -> L {
+    let mut ax = [Axis::zero(); N];
+    for k in 0..N {
+        ax[k] = axis(p[k], N);
+    }
+    L::blend_kernel::<S, N>(&ax, h)
 }
 
 /// Modified noise of dimension `N` at `p` and its analytic gradient (docs/SPEC.md section

@@ -155,6 +155,24 @@ pub trait Lane:
     ) -> Self {
         crate::kernel::noise_whole::<Self, S, N>(p, off)
     }
+    /// Whether a value fill on `vectors` of these lanes side by side, in a kernel of `dims`
+    /// axes, hashes one vector ahead ([`fill_points`](crate::fill::fill_points)): where
+    /// measured faster. Not by default; a [`Pair`] asks its halves with twice `vectors`.
+    #[inline(always)]
+    fn ahead(vectors: usize, dims: usize) -> bool {
+        let _ = (vectors, dims);
+        false
+    }
+    /// The kernel's value on these lanes from a cell's axis terms and corner hashes (the
+    /// second half of [`noise_kernel`](Self::noise_kernel), for fills that hash one vector
+    /// ahead): one vector's blend, and for a [`Pair`] each half's on its own.
+    #[inline(always)]
+    fn blend_kernel<S: crate::kernel::Strategy, const N: usize>(
+        ax: &[crate::kernel::Axis<Self>; N],
+        h: &[Self::Bits; crate::kernel::MAX_CORNERS],
+    ) -> Self {
+        crate::kernel::blend_whole::<Self, S, N>(ax, h)
+    }
 }
 
 /// The lattice hash `P(v) = v*v mod 61` (docs/SPEC.md section 1) on the lanes `L`, in
@@ -1092,6 +1110,17 @@ impl<L: Lane> Lane for Pair<L> {
         off: Option<&[u32; 4]>,
     ) -> Self {
         crate::kernel::noise_split::<L, S, N>(p, off)
+    }
+    #[inline(always)]
+    fn blend_kernel<S: crate::kernel::Strategy, const N: usize>(
+        ax: &[crate::kernel::Axis<Self>; N],
+        h: &[Self::Bits; crate::kernel::MAX_CORNERS],
+    ) -> Self {
+        crate::kernel::blend_split::<L, S, N>(ax, h)
+    }
+    #[inline(always)]
+    fn ahead(vectors: usize, dims: usize) -> bool {
+        L::ahead(2 * vectors, dims)
     }
     #[inline(always)]
     fn load(s: &[f32]) -> Self {

@@ -144,6 +144,40 @@ fn fractal_fills(rng: &mut Rng, what: Dispatch) {
     }
 }
 
+/// The value fills at every length from 0 to 140 (more than the widest batch's two
+/// vectors of 64 lanes, plus a tail), in every dimension, unseeded and seeded, with both
+/// hash sources, against the scalar functions: the loop ends of every batch width, also
+/// those of the fills that hash one vector ahead (`fill::fill_points`).
+fn fill_lengths(rng: &mut Rng, what: Dispatch) {
+    for dim in 1..=4 {
+        for hash in [HashSource::Compute, HashSource::Table] {
+            for seed in [0, 0x5eed] {
+                let n = mnoise::ModifiedNoise::new(seed).with_hash(hash);
+                for len in 0..=140 {
+                    let cols: Vec<Vec<f32>> = (0..dim)
+                        .map(|_| (0..len).map(|_| rng.coord()).collect())
+                        .collect();
+                    let mut out = vec![f32::NAN; len];
+                    match dim {
+                        1 => n.fill1(&cols[0], &mut out),
+                        2 => n.fill2(&cols[0], &cols[1], &mut out),
+                        3 => n.fill3(&cols[0], &cols[1], &cols[2], &mut out),
+                        _ => n.fill4(&cols[0], &cols[1], &cols[2], &cols[3], &mut out),
+                    }
+                    .expect("equal lengths");
+                    for i in 0..len {
+                        let p: Vec<f32> = cols.iter().map(|c| c[i]).collect();
+                        assert!(
+                            same_bits(out[i], props::seeded(&n, dim, &p)),
+                            "{what:?} {hash:?} seed {seed:#x} fill{dim} of {len} [{i}] at {p:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// Every path, least capable first.
 const ALL: [Dispatch; 4] = [
     Dispatch::Build,
@@ -175,6 +209,7 @@ fn every_dispatch_path_gives_the_same_bits() {
                 assert_eq!(mnoise::set_avx512_vectors(*vectors), *vectors);
             }
             let mut rng = Rng(0xD15 + now as u64);
+            fill_lengths(&mut rng, now);
             noise_fills(&mut rng);
             fractal_fills(&mut rng, now);
         }
