@@ -492,6 +492,17 @@ fn finish<L: Lane>(norm: f32, lo: f32, sum: L) -> L {
     L::select_lt(r, L::splat(lo), L::splat(lo), r)
 }
 
+/// `p` times `freq`, coordinate by coordinate.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn scaled<L: Lane, const N: usize>(p: [L; N], freq: f32) -> [L; N] {
+    let mut q = p;
+    for c in &mut q {
+        *c = *c * L::splat(freq);
+    }
+    q
+}
+
 /// The fractal at `p` on lanes `L` and, with `D`, its gradient (every path but the value
 /// grid, which sums octave by octave with the same operations). The order of operations is
 /// the one of [`Fractal`]'s docs.
@@ -508,12 +519,33 @@ fn eval_carry<L: Lane, S: kernel::Strategy, const N: usize, const D: bool>(
     let damped = f.kind == FractalKind::DampedFbm;
     let mut sum = zero;
     let mut grad = [zero; N];
+    if !D && !damped && N == 2 && S::AHEAD && L::ahead(1, N) {
+        // Each octave's corner hashes one octave ahead (as `fill_points` hashes one vector
+        // ahead), so that the next octave's hash chains run beside this one's blend; only
+        // the hashes are carried (the scaled points are computed again from `p`). The same
+        // operations in the same order, so the same bits. In 2D only: on the AVX-512BW
+        // lanes the 2D fBm took 3.34 -> 2.87 ns per sample, the 3D fBm 5.30 -> 5.72 and
+        // on the AVX2 lanes 9.33 -> 10.16 (docs/performance-zen5.md).
+        let mut octaves = f.octave_params();
+        if let Some((mut freq, mut amp)) = octaves.next() {
+            let mut h = kernel::hashes::<L, S, N>(scaled(p, freq), off);
+            loop {
+                let next = octaves.next();
+                let h_next = match next {
+                    Some((freq, _)) => kernel::hashes::<L, S, N>(scaled(p, freq), off),
+                    None => h,
+                };
+                let n = kernel::noise_ahead::<L, S, N>(scaled(p, freq), &h);
+                sum = sum + L::splat(amp) * term::<L, N>(f.kind, n);
+                let Some(after) = next else { break };
+                ((freq, amp), h) = (after, h_next);
+            }
+        }
+        return (finish(norm, lo, sum), grad);
+    }
     let mut acc = [zero; N];
     for (freq, amp) in f.octave_params() {
-        let mut q = p;
-        for c in &mut q {
-            *c = *c * L::splat(freq);
-        }
+        let q = scaled(p, freq);
         let (n, g) = if D || damped {
             kernel::noise_d::<L, S, N>(q, off)
         } else {
