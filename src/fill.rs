@@ -225,6 +225,17 @@ impl<L: Lane, S: kernel::Strategy, const N: usize, const SEEDED: bool> PointFiel
     }
 }
 
+/// The vector of points at `i` (`inputs[k][i..i + L::LANES]` for each axis `k`).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn load_at<L: Lane, const N: usize>(inputs: &[&[f32]; N], i: usize) -> [L; N] {
+    let mut p = [L::splat(0.0); N];
+    for k in 0..N {
+        p[k] = L::load(&inputs[k][i..i + L::LANES]);
+    }
+    p
+}
+
 /// `out[i], grads[..][i] = field(inputs[..][i])` on `L` lanes; the last partial vector is
 /// padded with zeros and only its real lanes are written. Lengths must have been checked.
 #[cfg_attr(not(debug_assertions), inline(always))]
@@ -253,21 +264,11 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
         // The hashes of the vector at `i` come from the iteration before (the first from
         // here); each iteration hashes the next vector (the last one hashes its own again,
         // so that the loop has one body), then blends its own.
-        let mut p = [L::splat(0.0); N];
-        for k in 0..N {
-            p[k] = L::load(&inputs[k][..w]);
-        }
-        let mut h = field.hashes(p);
+        let mut h = field.hashes(load_at(&inputs, 0));
         while i + w <= n {
             let j = if i + 2 * w <= n { i + w } else { i };
-            let mut q = [L::splat(0.0); N];
-            for k in 0..N {
-                q[k] = L::load(&inputs[k][j..j + w]);
-            }
-            let next = field.hashes(q);
-            for k in 0..N {
-                p[k] = L::load(&inputs[k][i..i + w]);
-            }
+            let next = field.hashes(load_at(&inputs, j));
+            let p = load_at(&inputs, i);
             let (v, g) = field.eval_ahead(p, &h);
             v.store(&mut out[i..i + w]);
             for k in 0..G {
@@ -278,11 +279,7 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
         }
     }
     while i + w <= n {
-        let mut p = [L::splat(0.0); N];
-        for k in 0..N {
-            p[k] = L::load(&inputs[k][i..i + w]);
-        }
-        let (v, g) = field.eval(p);
+        let (v, g) = field.eval(load_at(&inputs, i));
         v.store(&mut out[i..i + w]);
         for k in 0..G {
             g[k].store(&mut grads[k][i..i + w]);

@@ -144,8 +144,8 @@ fn fractal_fills(rng: &mut Rng, what: Dispatch) {
     }
 }
 
-/// The value fills at every length from 0 to 140 (more than the widest batch's two
-/// vectors of 64 lanes, plus a tail), in every dimension, unseeded and seeded, with both
+/// The value fills at every length from 0 to 140 (two loop iterations of the widest
+/// batch, 64 lanes, and a tail), in every dimension, unseeded and seeded, with both
 /// hash sources, against the scalar functions: the loop ends of every batch width, also
 /// those of the fills that hash one vector ahead (`fill::fill_points`).
 fn fill_lengths(rng: &mut Rng, what: Dispatch) {
