@@ -85,6 +85,12 @@ pub(crate) trait Kind: Copy + 'static {
         let _ = (vectors, dims);
         false
     }
+    /// [`Lane::octave_blocks`] for these lanes.
+    #[inline(always)]
+    fn octave_blocks(vectors: usize, dims: usize) -> bool {
+        let _ = (vectors, dims);
+        false
+    }
 }
 
 dispatch_cfg! {
@@ -100,6 +106,10 @@ dispatch_cfg! {
             fn ahead(vectors: usize, dims: usize) -> bool {
                 vectors == 2 && (dims == 2 || dims == 3)
             }
+            #[inline(always)]
+            fn octave_blocks(vectors: usize, dims: usize) -> bool {
+                vectors == 2 && (dims == 2 || dims == 3)
+            }
         }
     } else {}
 }
@@ -111,6 +121,12 @@ pub(crate) enum Vbmi {}
 impl Kind for Vbmi {
     type Hash = H16;
     type PairHash = Pair<H16>;
+    /// In 2D, and in 3D with two vectors side by side; with four in 3D the blocks were
+    /// slower on 1M points (docs/performance-zen5.md).
+    #[inline(always)]
+    fn octave_blocks(vectors: usize, dims: usize) -> bool {
+        dims == 2 || (dims == 3 && vectors <= 2)
+    }
 }
 
 impl<K> F16<K> {
@@ -155,6 +171,10 @@ impl<K: Kind> Lane for F16<K> {
     #[inline(always)]
     fn ahead(vectors: usize, dims: usize) -> bool {
         K::ahead(vectors, dims)
+    }
+    #[inline(always)]
+    fn octave_blocks(vectors: usize, dims: usize) -> bool {
+        K::octave_blocks(vectors, dims)
     }
 
     #[inline(always)]

@@ -167,6 +167,16 @@ pub(crate) trait PointField<L: Lane, const N: usize, const G: usize> {
         let _ = h;
         self.eval(p)
     }
+    /// Whether [`fill_points`] writes [`combine`](Self::combine)`(value, old)` where `old`
+    /// is the output's contents at the point, not the value itself. Not by default.
+    const COMBINES: bool = false;
+    /// What is written at a point whose value is `v` and whose output held `old` (where
+    /// [`COMBINES`](Self::COMBINES)).
+    #[inline(always)]
+    fn combine(&self, v: L, old: L) -> L {
+        let _ = old;
+        v
+    }
 }
 
 /// The noise itself, with hash strategy `S`, a seed's lattice offsets and, with `D`, its
@@ -236,7 +246,24 @@ fn load_at<L: Lane, const N: usize>(inputs: &[&[f32]; N], i: usize) -> [L; N] {
     p
 }
 
-/// `out[i], grads[..][i] = field(inputs[..][i])` on `L` lanes; the last partial vector is
+/// `v`, or where the field [`COMBINES`](PointField::COMBINES), `field.combine(v, old)` with
+/// `old` the vector at the start of `out`.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn combined<L: Lane, F: PointField<L, N, G>, const N: usize, const G: usize>(
+    field: &F,
+    v: L,
+    out: &[f32],
+) -> L {
+    if F::COMBINES {
+        field.combine(v, L::load(out))
+    } else {
+        v
+    }
+}
+
+/// `out[i], grads[..][i] = field(inputs[..][i])` on `L` lanes (the value combined with
+/// `out[i]` where the field [`COMBINES`](PointField::COMBINES)); the last partial vector is
 /// padded with zeros and only its real lanes are written. Lengths must have been checked.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
@@ -270,6 +297,7 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
             let next = field.hashes(load_at(&inputs, j));
             let p = load_at(&inputs, i);
             let (v, g) = field.eval_ahead(p, &h);
+            let v = combined(field, v, &out[i..i + w]);
             v.store(&mut out[i..i + w]);
             for k in 0..G {
                 g[k].store(&mut grads[k][i..i + w]);
@@ -280,6 +308,7 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
     }
     while i + w <= n {
         let (v, g) = field.eval(load_at(&inputs, i));
+        let v = combined(field, v, &out[i..i + w]);
         v.store(&mut out[i..i + w]);
         for k in 0..G {
             g[k].store(&mut grads[k][i..i + w]);
@@ -297,7 +326,9 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
             p[k] = L::load(&buf[k]);
         }
         let mut o = [0f32; MAX_LANES];
+        o[..rem].copy_from_slice(&out[i..]);
         let (v, g) = field.eval(p);
+        let v = combined(field, v, &o);
         v.store(&mut o);
         out[i..].copy_from_slice(&o[..rem]);
         for k in 0..G {

@@ -504,8 +504,9 @@ fn scaled<L: Lane, const N: usize>(p: [L; N], freq: f32) -> [L; N] {
 }
 
 /// The fractal at `p` on lanes `L` and, with `D`, its gradient (every path but the value
-/// grid, which sums octave by octave with the same operations). The order of operations is
-/// the one of [`Fractal`]'s docs.
+/// grid and the value batch fills of the kinds other than `DampedFbm`, which sum octave by
+/// octave with the same operations: [`octave_grids`], [`octave_blocks`]). The order of
+/// operations is the one of [`Fractal`]'s docs.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn eval_carry<L: Lane, S: kernel::Strategy, const N: usize, const D: bool>(
@@ -519,30 +520,6 @@ fn eval_carry<L: Lane, S: kernel::Strategy, const N: usize, const D: bool>(
     let damped = f.kind == FractalKind::DampedFbm;
     let mut sum = zero;
     let mut grad = [zero; N];
-    if !D && !damped && N == 2 && S::AHEAD && L::ahead(1, N) {
-        // Each octave's corner hashes one octave ahead (as `fill_points` hashes one vector
-        // ahead), so that the next octave's hash chains run beside this one's blend; only
-        // the hashes are carried (the scaled points are computed again from `p`). The same
-        // operations in the same order, so the same bits. In 2D only: on the AVX-512BW
-        // lanes the 2D fBm took 3.34 -> 2.87 ns per sample, the 3D fBm 5.30 -> 5.72 and
-        // on the AVX2 lanes 9.33 -> 10.16 (docs/performance-zen5.md).
-        let mut octaves = f.octave_params();
-        if let Some((mut freq, mut amp)) = octaves.next() {
-            let mut h = kernel::hashes::<L, S, N>(scaled(p, freq), off);
-            loop {
-                let next = octaves.next();
-                let h_next = match next {
-                    Some((freq, _)) => kernel::hashes::<L, S, N>(scaled(p, freq), off),
-                    None => h,
-                };
-                let n = kernel::noise_ahead::<L, S, N>(scaled(p, freq), &h);
-                sum = sum + L::splat(amp) * term::<L, N>(f.kind, n);
-                let Some(after) = next else { break };
-                ((freq, amp), h) = (after, h_next);
-            }
-        }
-        return (finish(norm, lo, sum), grad);
-    }
     let mut acc = [zero; N];
     for (freq, amp) in f.octave_params() {
         let q = scaled(p, freq);
@@ -682,6 +659,87 @@ fn eval_octave_lanes<S: kernel::Strategy, const N: usize>(
     finish(norm, lo, sum)
 }
 
+/// One octave of a fractal's value fill ([`octave_blocks`]): the noise at the points times
+/// the octave's frequency, combined with the sum of the octaves before it, which the output
+/// holds, by [`Octave::value`].
+struct OctaveField<'a, S> {
+    octave: Octave,
+    freq: f32,
+    off: &'a [u32; 4],
+    strategy: core::marker::PhantomData<S>,
+}
+
+impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, 0> for OctaveField<'_, S> {
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn eval(&self, p: [L; N]) -> (L, [L; 0]) {
+        let off = kernel::seed_offsets(self.off);
+        (kernel::noise::<L, S, N>(scaled(p, self.freq), off), [])
+    }
+    const AHEAD: bool = S::AHEAD;
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn hashes(&self, p: [L; N]) -> [L::Bits; kernel::MAX_CORNERS] {
+        let off = kernel::seed_offsets(self.off);
+        kernel::hashes::<L, S, N>(scaled(p, self.freq), off)
+    }
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn eval_ahead(&self, p: [L; N], h: &[L::Bits; kernel::MAX_CORNERS]) -> (L, [L; 0]) {
+        (kernel::noise_ahead::<L, S, N>(scaled(p, self.freq), h), [])
+    }
+    const COMBINES: bool = true;
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn combine(&self, n: L, old: L) -> L {
+        let o = &self.octave;
+        o.value::<L, N>((o.kind, o.last), n, old)
+    }
+}
+
+/// Points per block of [`octave_blocks`]: a multiple of every lane width, and the block's
+/// coordinates and sums (20 KiB in 4D) held in the L1 cache between octaves.
+const BLOCK: usize = 1024;
+
+/// A fractal's value fill (not `DampedFbm`'s, whose terms need the gradients) octave by
+/// octave over blocks of [`BLOCK`] points: each octave a batch fill over the block
+/// ([`OctaveField`]) that adds its term to the sums in `out` (the first to 0, the last
+/// finished), so that the octave's loop is the noise fill's, hashing one vector ahead where
+/// that fill does. Per point, the same operations in the same order as [`eval_carry`]'s, so
+/// the same bits. Lengths must have been checked.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn octave_blocks<L: Lane, S: kernel::Strategy, const N: usize>(
+    f: &Fractal,
+    (norm, lo): (f32, f32),
+    inputs: [&[f32]; N],
+    out: &mut [f32],
+) {
+    let off = offsets(f.seed);
+    let octaves = f.octave_params().count();
+    for (b, out) in out.chunks_mut(BLOCK).enumerate() {
+        let at = b * BLOCK;
+        let inputs = inputs.map(|s| &s[at..at + out.len()]);
+        for (o, (freq, amp)) in f.octave_params().enumerate() {
+            let field = OctaveField::<S> {
+                octave: Octave {
+                    amp,
+                    c: amp * freq,
+                    kind: f.kind,
+                    first: o == 0,
+                    last: o + 1 == octaves,
+                    norm,
+                    lo,
+                },
+                freq,
+                off: &off,
+                strategy: core::marker::PhantomData,
+            };
+            fill_points::<L, _, N, 0>(inputs, out, &mut [], &field);
+        }
+    }
+}
+
 /// A fractal as values (`D` false, no extra outputs) or with its gradient (`D` true, `N`
 /// gradient outputs), for the batch and grid fills.
 #[derive(Clone, Copy)]
@@ -701,6 +759,19 @@ macro_rules! fractal_points {
                 let f = self.0;
                 // The normalization once per call, not once per vector.
                 let scale = f.scale(N);
+                if !$d
+                    && f.kind != FractalKind::DampedFbm
+                    && f.octaves > 0
+                    && L::octave_blocks(1, N)
+                {
+                    match f.hash {
+                        HashSource::Compute => {
+                            octave_blocks::<L, Compute, N>(f, scale, inputs, out)
+                        }
+                        HashSource::Table => octave_blocks::<L, Table, N>(f, scale, inputs, out),
+                    }
+                    return;
+                }
                 match f.hash {
                     HashSource::Compute => fill_points::<L, _, N, _>(
                         inputs,

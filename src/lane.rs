@@ -163,6 +163,16 @@ pub trait Lane:
         let _ = (vectors, dims);
         false
     }
+    /// Whether a fractal's value fill on `vectors` of these lanes side by side, in `dims`
+    /// axes, runs octave by octave over blocks of points (`fractal::octave_blocks`, whose
+    /// octaves are fills of their own, hashing ahead where [`ahead`](Self::ahead)) rather
+    /// than all octaves per vector: where measured faster. Not by default; a [`Pair`] asks
+    /// its halves with twice `vectors`.
+    #[inline(always)]
+    fn octave_blocks(vectors: usize, dims: usize) -> bool {
+        let _ = (vectors, dims);
+        false
+    }
     /// The kernel's value on these lanes from a cell's axis terms and corner hashes (the
     /// second half of [`noise_kernel`](Self::noise_kernel), for fills that hash one vector
     /// ahead): one vector's blend, and for a [`Pair`] each half's on its own.
@@ -1121,6 +1131,10 @@ impl<L: Lane> Lane for Pair<L> {
     #[inline(always)]
     fn ahead(vectors: usize, dims: usize) -> bool {
         L::ahead(2 * vectors, dims)
+    }
+    #[inline(always)]
+    fn octave_blocks(vectors: usize, dims: usize) -> bool {
+        L::octave_blocks(2 * vectors, dims)
     }
     #[inline(always)]
     fn load(s: &[f32]) -> Self {

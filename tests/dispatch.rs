@@ -178,6 +178,53 @@ fn fill_lengths(rng: &mut Rng, what: Dispatch) {
     }
 }
 
+/// The fractal value fills at lengths about the blocks of their octave loop (1024 points:
+/// each octave a pass over a block, the sums kept in the output) and the batch widths,
+/// with 1 to 4 octaves, in every dimension, seeded and not, with both hash sources,
+/// against the scalar evaluation.
+fn fractal_lengths(rng: &mut Rng, what: Dispatch) {
+    for kind in [
+        FractalKind::Fbm,
+        FractalKind::Turbulence,
+        FractalKind::Ridged,
+    ] {
+        for (octaves, hash, seed) in [
+            (1, HashSource::Compute, 0),
+            (2, HashSource::Table, 0x5eed),
+            (3, HashSource::Compute, 0x5eed),
+            (4, HashSource::Table, 0),
+        ] {
+            let f = Fractal::new(kind, octaves)
+                .with_hash(hash)
+                .with_seed(seed)
+                .with_lacunarity(1.9)
+                .with_gain(0.6);
+            for dim in 1..=4 {
+                for len in [0, 1, 63, 65, 129, 1023, 1024, 1025, 2048 + 71] {
+                    let cols: Vec<Vec<f32>> = (0..dim)
+                        .map(|_| (0..len).map(|_| rng.coord()).collect())
+                        .collect();
+                    let mut out = vec![f32::NAN; len];
+                    match dim {
+                        1 => f.fill1(&cols[0], &mut out),
+                        2 => f.fill2(&cols[0], &cols[1], &mut out),
+                        3 => f.fill3(&cols[0], &cols[1], &cols[2], &mut out),
+                        _ => f.fill4(&cols[0], &cols[1], &cols[2], &cols[3], &mut out),
+                    }
+                    .expect("equal lengths");
+                    for i in 0..len {
+                        let p: Vec<f32> = cols.iter().map(|c| c[i]).collect();
+                        assert!(
+                            same_bits(out[i], scalar(&f, dim, &p)),
+                            "{what:?} {f:?} fill{dim} of {len} [{i}] at {p:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// Every path, least capable first.
 const ALL: [Dispatch; 4] = [
     Dispatch::Build,
@@ -210,6 +257,7 @@ fn every_dispatch_path_gives_the_same_bits() {
             }
             let mut rng = Rng(0xD15 + now as u64);
             fill_lengths(&mut rng, now);
+            fractal_lengths(&mut rng, now);
             noise_fills(&mut rng);
             fractal_fills(&mut rng, now);
         }
