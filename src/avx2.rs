@@ -132,10 +132,6 @@ impl Lane for F8 {
         vectors == 2 && dims == 3
     }
     #[inline(always)]
-    fn octave_blocks(vectors: usize, dims: usize) -> bool {
-        vectors == 2 && dims == 3
-    }
-    #[inline(always)]
     fn splat(v: f32) -> Self {
         F8(unsafe { _mm256_set1_ps(v) })
     }

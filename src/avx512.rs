@@ -85,11 +85,10 @@ pub(crate) trait Kind: Copy + 'static {
         let _ = (vectors, dims);
         false
     }
-    /// [`Lane::octave_blocks`] for these lanes.
+    /// [`Lane::octave_blocks`] for these lanes (by default where they hash ahead).
     #[inline(always)]
     fn octave_blocks(vectors: usize, dims: usize) -> bool {
-        let _ = (vectors, dims);
-        false
+        Self::ahead(vectors, dims)
     }
 }
 
@@ -104,10 +103,6 @@ dispatch_cfg! {
             type PairHash = W32;
             #[inline(always)]
             fn ahead(vectors: usize, dims: usize) -> bool {
-                vectors == 2 && (dims == 2 || dims == 3)
-            }
-            #[inline(always)]
-            fn octave_blocks(vectors: usize, dims: usize) -> bool {
                 vectors == 2 && (dims == 2 || dims == 3)
             }
         }

@@ -326,7 +326,9 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
             p[k] = L::load(&buf[k]);
         }
         let mut o = [0f32; MAX_LANES];
-        o[..rem].copy_from_slice(&out[i..]);
+        if F::COMBINES {
+            o[..rem].copy_from_slice(&out[i..]);
+        }
         let (v, g) = field.eval(p);
         let v = combined(field, v, &o);
         v.store(&mut o);

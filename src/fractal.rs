@@ -290,6 +290,27 @@ struct Octave {
 }
 
 impl Octave {
+    /// Octave `o` of `octaves` of `f`, with its frequency and amplitude and `f`'s
+    /// [`scale`](Fractal::scale).
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn new(
+        f: &Fractal,
+        (o, octaves): (usize, usize),
+        (freq, amp): (f32, f32),
+        (norm, lo): (f32, f32),
+    ) -> Self {
+        Octave {
+            amp,
+            c: amp * freq,
+            kind: f.kind,
+            first: o == 0,
+            last: o + 1 == octaves,
+            norm,
+            lo,
+        }
+    }
+
     /// [`Emit::emit`] of this octave as if of kind `kind` and, by `last`, the last octave
     /// or not ([`OctaveAt`] passes them as constants).
     #[cfg_attr(not(debug_assertions), inline(always))]
@@ -722,15 +743,7 @@ fn octave_blocks<L: Lane, S: kernel::Strategy, const N: usize>(
         let inputs = inputs.map(|s| &s[at..at + out.len()]);
         for (o, (freq, amp)) in f.octave_params().enumerate() {
             let field = OctaveField::<S> {
-                octave: Octave {
-                    amp,
-                    c: amp * freq,
-                    kind: f.kind,
-                    first: o == 0,
-                    last: o + 1 == octaves,
-                    norm,
-                    lo,
-                },
+                octave: Octave::new(f, (o, octaves), (freq, amp), (norm, lo)),
                 freq,
                 off: &off,
                 strategy: core::marker::PhantomData,
@@ -861,15 +874,7 @@ fn octave_grids<L: Lane, const N: usize, const G: usize>(
         // The coordinate of an octave is the sample's coordinate times its frequency,
         // exactly as the per-point paths compute it.
         let coord = |k, t| grid.coord(k, t) * freq;
-        let emit = Octave {
-            amp,
-            c: amp * freq,
-            kind: f.kind,
-            first: o == 0,
-            last: o + 1 == octaves,
-            norm,
-            lo,
-        };
+        let emit = Octave::new(f, (o, octaves), (freq, amp), (norm, lo));
         grid_fill::<L, N, G>(f.hash, grid.size, off, out, coord, &emit, grads);
     }
 }

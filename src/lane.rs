@@ -166,12 +166,11 @@ pub trait Lane:
     /// Whether a fractal's value fill on `vectors` of these lanes side by side, in `dims`
     /// axes, runs octave by octave over blocks of points (`fractal::octave_blocks`, whose
     /// octaves are fills of their own, hashing ahead where [`ahead`](Self::ahead)) rather
-    /// than all octaves per vector: where measured faster. Not by default; a [`Pair`] asks
-    /// its halves with twice `vectors`.
+    /// than all octaves per vector: where measured faster. By default where the lanes hash
+    /// ahead (the blocks' gain); a [`Pair`] asks its halves with twice `vectors`.
     #[inline(always)]
     fn octave_blocks(vectors: usize, dims: usize) -> bool {
-        let _ = (vectors, dims);
-        false
+        Self::ahead(vectors, dims)
     }
     /// The kernel's value on these lanes from a cell's axis terms and corner hashes (the
     /// second half of [`noise_kernel`](Self::noise_kernel), for fills that hash one vector
