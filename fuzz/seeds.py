@@ -16,14 +16,17 @@ for dim in range(1, 5):
                 continue
             bits = [int(v, 16) for v in line.split()[:dim]]
             rows.append(bits + [0] * (4 - dim))
-    for target in (f"noise{dim}", "fills"):
+    for target in (f"noise{dim}", "fills", "fractals"):
         out = os.path.join(root, "fuzz", "corpus", target)
         os.makedirs(out, exist_ok=True)
         for k in range(0, len(rows), 8):
             chunk = rows[k : k + 8]
             data = b"".join(struct.pack("<4I", *r) for r in chunk)
-            if target == "fills":
-                data = struct.pack("<I", dim - 1 + (k % 8) * 4 + (k * 8 % 1024)) + data
+            if target != f"noise{dim}":
+                # The fills' targets: a byte for the dispatch path (every path in turn), a
+                # control word (this dimension; the other bits vary), then the points.
+                ctl = dim - 1 + (k % 8) * 4 + (k * 8 % 1024)
+                data = bytes([k // 8 % 8]) + struct.pack("<I", ctl) + data
             name = f"conformance-{dim}d-{k // 8:03d}"
             with open(os.path.join(out, name), "wb") as g:
                 g.write(data)

@@ -6,6 +6,8 @@
 use mnoise::wide::{f32x4, f32x8};
 
 pub mod props;
+#[allow(unused_imports)]
+pub use props::fractal;
 #[allow(unused_imports)] // not every test file uses it
 pub use props::scalar;
 
@@ -38,61 +40,6 @@ pub fn fill_bytes(rng: &mut Rng, round: usize) -> Vec<u8> {
         bytes.extend_from_slice(&v.to_le_bytes());
     }
     bytes
-}
-
-/// A `Fractal`'s per-point paths of dimension `dim`, by lane type.
-pub mod fractal {
-    use mnoise::Fractal;
-    use mnoise::wide::{f32x4, f32x8};
-
-    pub fn scalar(f: &Fractal, dim: usize, p: &[f32]) -> f32 {
-        match dim {
-            1 => f.eval1(p[0]),
-            2 => f.eval2(p[0], p[1]),
-            3 => f.eval3(p[0], p[1], p[2]),
-            _ => f.eval4(p[0], p[1], p[2], p[3]),
-        }
-    }
-
-    pub fn lanes4(f: &Fractal, dim: usize, p: &[f32x4]) -> f32x4 {
-        match dim {
-            1 => f.eval1_x4(p[0]),
-            2 => f.eval2_x4(p[0], p[1]),
-            3 => f.eval3_x4(p[0], p[1], p[2]),
-            _ => f.eval4_x4(p[0], p[1], p[2], p[3]),
-        }
-    }
-
-    pub fn lanes8(f: &Fractal, dim: usize, p: &[f32x8]) -> f32x8 {
-        match dim {
-            1 => f.eval1_x8(p[0]),
-            2 => f.eval2_x8(p[0], p[1]),
-            3 => f.eval3_x8(p[0], p[1], p[2]),
-            _ => f.eval4_x8(p[0], p[1], p[2], p[3]),
-        }
-    }
-
-    /// Value and gradient on any lanes.
-    pub fn eval_d<L: mnoise::Lanes>(f: &Fractal, dim: usize, p: &[L]) -> (L, Vec<L>) {
-        match dim {
-            1 => {
-                let (v, g) = f.eval1_d(p[0]);
-                (v, g.to_vec())
-            }
-            2 => {
-                let (v, g) = f.eval2_d(p[0], p[1]);
-                (v, g.to_vec())
-            }
-            3 => {
-                let (v, g) = f.eval3_d(p[0], p[1], p[2]);
-                (v, g.to_vec())
-            }
-            _ => {
-                let (v, g) = f.eval4_d(p[0], p[1], p[2], p[3]);
-                (v, g.to_vec())
-            }
-        }
-    }
 }
 
 /// Every public path: name and a function evaluating a whole slice of points.

@@ -237,6 +237,61 @@ pub fn scalar(dim: usize, p: &[f32]) -> f32 {
     }
 }
 
+/// A `Fractal`'s per-point paths of dimension `dim`, by lane type.
+pub mod fractal {
+    use mnoise::Fractal;
+    use mnoise::wide::{f32x4, f32x8};
+
+    pub fn scalar(f: &Fractal, dim: usize, p: &[f32]) -> f32 {
+        match dim {
+            1 => f.eval1(p[0]),
+            2 => f.eval2(p[0], p[1]),
+            3 => f.eval3(p[0], p[1], p[2]),
+            _ => f.eval4(p[0], p[1], p[2], p[3]),
+        }
+    }
+
+    pub fn lanes4(f: &Fractal, dim: usize, p: &[f32x4]) -> f32x4 {
+        match dim {
+            1 => f.eval1_x4(p[0]),
+            2 => f.eval2_x4(p[0], p[1]),
+            3 => f.eval3_x4(p[0], p[1], p[2]),
+            _ => f.eval4_x4(p[0], p[1], p[2], p[3]),
+        }
+    }
+
+    pub fn lanes8(f: &Fractal, dim: usize, p: &[f32x8]) -> f32x8 {
+        match dim {
+            1 => f.eval1_x8(p[0]),
+            2 => f.eval2_x8(p[0], p[1]),
+            3 => f.eval3_x8(p[0], p[1], p[2]),
+            _ => f.eval4_x8(p[0], p[1], p[2], p[3]),
+        }
+    }
+
+    /// Value and gradient on any lanes.
+    pub fn eval_d<L: mnoise::Lanes>(f: &Fractal, dim: usize, p: &[L]) -> (L, Vec<L>) {
+        match dim {
+            1 => {
+                let (v, g) = f.eval1_d(p[0]);
+                (v, g.to_vec())
+            }
+            2 => {
+                let (v, g) = f.eval2_d(p[0], p[1]);
+                (v, g.to_vec())
+            }
+            3 => {
+                let (v, g) = f.eval3_d(p[0], p[1], p[2]);
+                (v, g.to_vec())
+            }
+            _ => {
+                let (v, g) = f.eval4_d(p[0], p[1], p[2], p[3]);
+                (v, g.to_vec())
+            }
+        }
+    }
+}
+
 /// The fuzz entry for the fills: a batch of a random length, and a random grid filled
 /// whole and as tiles, against per-point scalar evaluation.
 pub fn fuzz_fills(data: &[u8]) {
@@ -394,4 +449,191 @@ pub fn fuzz_fills(data: &[u8]) {
         3 => grid!(3, fill_grid3_with, fill_grid3),
         _ => grid!(4, fill_grid4_with, fill_grid4),
     }
+}
+
+/// The fuzz entry for the fractals: a `Fractal` of any kind, 0 to 7 octaves or more than
+/// [`MAX_OCTAVES`](mnoise::MAX_OCTAVES), usual or arbitrary lacunarity and gain, seeded or
+/// not, either hash source; its batch fills (values, and values with the gradient) at
+/// lengths up to 127 or about the fractal fills' blocks (1024 and 2048 points), and a small
+/// grid (values and gradient), against per-point `evalN` and `evalN_d`. It fills on the
+/// dispatch path the caller set (the fuzz target picks one per input).
+pub fn fuzz_fractals(data: &[u8]) {
+    use mnoise::{Fractal, FractalKind};
+    let mut f = Floats::new(data);
+    let ctl = f.next_u32();
+    let dim = 1 + (ctl & 3) as usize;
+    let hash = if ctl & 4 == 0 {
+        HashSource::Compute
+    } else {
+        HashSource::Table
+    };
+    let kinds = [
+        FractalKind::Fbm,
+        FractalKind::Turbulence,
+        FractalKind::Ridged,
+        FractalKind::DampedFbm,
+    ];
+    let kind = kinds[(ctl >> 3 & 3) as usize];
+    // 0 to 7 octaves; one input in 16 past the most a fractal sums (40 count as 32).
+    let many = ctl >> 5 & 15 == 15;
+    let octaves = if many { 40 } else { ctl >> 5 & 7 };
+    let seed = if ctl & (1 << 9) == 0 { 0 } else { f.next_u32() };
+    let (lacunarity, gain) = if ctl & (1 << 10) == 0 {
+        let k = (ctl >> 11 & 3) as usize;
+        (
+            [2.0, 1.9, mnoise::DEFAULT_LACUNARITY, 0.5][k],
+            [0.5, 0.6, -0.7, 1.25][k],
+        )
+    } else {
+        (f.next_f32(), f.next_f32())
+    };
+    let fr = Fractal::new(kind, octaves)
+        .with_hash(hash)
+        .with_seed(seed)
+        .with_lacunarity(lacunarity)
+        .with_gain(gain);
+    let at = (ctl >> 15) as usize;
+    let len = match ctl >> 13 & 3 {
+        _ if many => at & 63,
+        0 | 1 => at & 127,
+        // About the first block boundary, and past the second.
+        2 => 1024 - 64 + (at & 127),
+        _ => 2048 - 64 + (at & 255),
+    };
+    let cols: Vec<Vec<f32>> = (0..dim)
+        .map(|_| (0..len).map(|_| f.next_f32()).collect())
+        .collect();
+    let point = |i: usize| -> Vec<f32> { cols.iter().map(|c| c[i]).collect() };
+    let mut out = vec![f32::NAN; len];
+    match dim {
+        1 => fr.fill1(&cols[0], &mut out),
+        2 => fr.fill2(&cols[0], &cols[1], &mut out),
+        3 => fr.fill3(&cols[0], &cols[1], &cols[2], &mut out),
+        _ => fr.fill4(&cols[0], &cols[1], &cols[2], &cols[3], &mut out),
+    }
+    .expect("equal lengths");
+    for (i, v) in out.iter().enumerate() {
+        let p = point(i);
+        assert!(
+            same(*v, fractal::scalar(&fr, dim, &p)),
+            "{fr:?} fill{dim} of {len} [{i}] at {p:?}"
+        );
+    }
+    let mut val = vec![f32::NAN; len];
+    let mut g = vec![vec![f32::NAN; len]; 4];
+    let [g0, g1, g2, g3] = &mut g[..] else {
+        unreachable!()
+    };
+    match dim {
+        1 => fr.fill1_d(&cols[0], &mut val, [g0]),
+        2 => fr.fill2_d(&cols[0], &cols[1], &mut val, [g0, g1]),
+        3 => fr.fill3_d(&cols[0], &cols[1], &cols[2], &mut val, [g0, g1, g2]),
+        _ => fr.fill4_d(
+            &cols[0],
+            &cols[1],
+            &cols[2],
+            &cols[3],
+            &mut val,
+            [g0, g1, g2, g3],
+        ),
+    }
+    .expect("equal lengths");
+    for i in 0..len {
+        let p = point(i);
+        let (v, d) = fractal::eval_d(&fr, dim, &p);
+        assert!(
+            same(val[i], v),
+            "{fr:?} fill{dim}_d of {len} [{i}] value at {p:?}"
+        );
+        for k in 0..dim {
+            assert!(
+                same(g[k][i], d[k]),
+                "{fr:?} fill{dim}_d of {len} [{i}] d/d{k} at {p:?}"
+            );
+        }
+    }
+    // A small grid at an arbitrary origin and step, values and gradient.
+    let mut size = [1usize; 4];
+    let mut origin = [0f32; 4];
+    let mut step = [0f32; 4];
+    let mut start = [0i32; 4];
+    for k in 0..dim {
+        let c = f.next_u32();
+        size[k] = 1 + (c % [70, 16, 6, 4][dim - 1]) as usize;
+        start[k] = ((c >> 16) as i32 & 0x3FF) - 512;
+        origin[k] = f.next_f32();
+        step[k] = f.next_f32();
+    }
+    macro_rules! grid {
+        ($n:literal, $grid:ident, $grid_d:ident) => {{
+            let sz: [usize; $n] = size[..$n].try_into().unwrap();
+            let g = Grid::<$n>::new(sz)
+                .with_step(step[..$n].try_into().unwrap())
+                .with_origin(origin[..$n].try_into().unwrap())
+                .tile(start[..$n].try_into().unwrap(), sz);
+            let total = g.len().unwrap();
+            let mut vals = vec![f32::NAN; total];
+            fr.$grid(&g, &mut vals).unwrap();
+            let mut dv = vec![f32::NAN; total];
+            let mut dg = vec![vec![f32::NAN; total]; $n];
+            let grads: [&mut [f32]; $n] = {
+                let mut it = dg.iter_mut();
+                std::array::from_fn(|_| it.next().unwrap().as_mut_slice())
+            };
+            fr.$grid_d(&g, &mut dv, grads).unwrap();
+            for i in 0..total {
+                let mut r = i;
+                let p: Vec<f32> = (0..$n)
+                    .map(|k| {
+                        let t = r % g.size[k];
+                        r /= g.size[k];
+                        g.coord(k, t)
+                    })
+                    .collect();
+                let (v, d) = fractal::eval_d(&fr, $n, &p);
+                assert!(
+                    same(vals[i], fractal::scalar(&fr, $n, &p)),
+                    "{fr:?} fill_grid{} sample {i} of {g:?}",
+                    $n
+                );
+                assert!(
+                    same(dv[i], v),
+                    "{fr:?} fill_grid{}_d sample {i} value of {g:?}",
+                    $n
+                );
+                for k in 0..$n {
+                    assert!(
+                        same(dg[k][i], d[k]),
+                        "{fr:?} fill_grid{}_d sample {i} d/d{k} of {g:?}",
+                        $n
+                    );
+                }
+            }
+        }};
+    }
+    match dim {
+        1 => grid!(1, fill_grid1, fill_grid1_d),
+        2 => grid!(2, fill_grid2, fill_grid2_d),
+        3 => grid!(3, fill_grid3, fill_grid3_d),
+        _ => grid!(4, fill_grid4, fill_grid4_d),
+    }
+}
+
+/// For the fuzz targets of the fills: the first byte of the input picks the dispatch path
+/// (its low two bits: the build's own lanes, AVX2, AVX-512F/BW, AVX-512 VBMI, capped at what
+/// this CPU has) and the VBMI path's vectors side by side (bit 2: two or four), and `check`
+/// gets the rest. Sets process-wide state, so it is for the single-threaded fuzz targets,
+/// not for the stable tests (`tests/dispatch.rs` runs every path there).
+pub fn on_path(data: &[u8], check: fn(&[u8])) {
+    use mnoise::Dispatch;
+    let (path, rest) = data.split_first().map_or((0, data), |(&p, r)| (p, r));
+    let paths = [
+        Dispatch::Build,
+        Dispatch::Avx2,
+        Dispatch::Avx512,
+        Dispatch::Avx512Vbmi,
+    ];
+    mnoise::limit_dispatch(paths[usize::from(path & 3)]);
+    mnoise::set_avx512_vectors(if path & 4 == 0 { 2 } else { 4 });
+    check(rest);
 }

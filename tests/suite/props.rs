@@ -45,3 +45,15 @@ fn fills_and_tiles() {
         props::fuzz_fills(&bytes);
     }
 }
+
+/// The fractals fuzz target's check on a fixed stream: batch fills about the octave blocks,
+/// grids, values and gradients (on the default dispatch path; `tests/dispatch.rs` fills
+/// fractals on every path).
+#[test]
+fn fractal_fills() {
+    let mut rng = Rng(0xF2AC7);
+    for round in 0..200 {
+        let bytes = fill_bytes(&mut rng, round);
+        props::fuzz_fractals(&bytes);
+    }
+}
