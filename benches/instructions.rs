@@ -97,6 +97,9 @@ const CASES: &[&str] = &[
     // and `scat3` fBm rows), the same fractal.
     "fill2 fBm 3 octaves",
     "fill3 fBm 3 octaves",
+    // The same with the gradient (`Fractal::fill2_d` / `fill3_d`).
+    "fill2 fBm 3 octaves deriv",
+    "fill3 fBm 3 octaves deriv",
     // The scalar functions in a plain loop over points (`compare`'s `loop noiseN` rows):
     // what the compiler makes of the loop (on x86 it vectorizes it), per point.
     "2D scalar loop",
@@ -168,6 +171,22 @@ fn measured(case: &str, p: &Points, out: &mut [f32], g: &mut [Vec<f32>; 3]) -> u
                 _ => f.eval3(x[i], y[i], z[i]),
             };
         }
+        return N;
+    }
+    if case.starts_with("fill") && case.ends_with(" fBm 3 octaves deriv") {
+        let f = mnoise::Fractal::fbm(3).with_lacunarity(2.0);
+        let [a, b, c] = g;
+        match case.as_bytes()[4] {
+            b'2' => f.fill2_d(&x[..N], &y[..N], &mut out[..N], [&mut a[..N], &mut b[..N]]),
+            _ => f.fill3_d(
+                &x[..N],
+                &y[..N],
+                &z[..N],
+                &mut out[..N],
+                [&mut a[..N], &mut b[..N], &mut c[..N]],
+            ),
+        }
+        .unwrap();
         return N;
     }
     if case.starts_with("fill") && case.ends_with(" fBm 3 octaves") {

@@ -131,6 +131,17 @@ impl Lane for F8 {
     fn ahead(vectors: usize, dims: usize) -> bool {
         vectors == 2 && dims == 3
     }
+    /// The value fills where these lanes hash ahead (3D), and the fills with the gradient
+    /// in 3D: 12 to 16% faster at 4096 and 1M points, where in 2D and 4D they were level
+    /// or slower (docs/performance-zen5.md).
+    #[inline(always)]
+    fn octave_blocks(vectors: usize, dims: usize, grads: bool) -> bool {
+        if grads {
+            dims == 3
+        } else {
+            Self::ahead(vectors, dims)
+        }
+    }
     #[inline(always)]
     fn splat(v: f32) -> Self {
         F8(unsafe { _mm256_set1_ps(v) })

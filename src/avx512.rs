@@ -85,10 +85,12 @@ pub(crate) trait Kind: Copy + 'static {
         let _ = (vectors, dims);
         false
     }
-    /// [`Lane::octave_blocks`] for these lanes (by default where they hash ahead).
+    /// [`Lane::octave_blocks`] for these lanes: by default the value fills where they hash
+    /// ahead. Not the fills with the gradient: in 2D and 3D 7 to 13% faster at 4096 points,
+    /// level or slower (up to 20%) at 1M (docs/performance-zen5.md).
     #[inline(always)]
-    fn octave_blocks(vectors: usize, dims: usize) -> bool {
-        Self::ahead(vectors, dims)
+    fn octave_blocks(vectors: usize, dims: usize, grads: bool) -> bool {
+        !grads && Self::ahead(vectors, dims)
     }
 }
 
@@ -116,11 +118,12 @@ pub(crate) enum Vbmi {}
 impl Kind for Vbmi {
     type Hash = H16;
     type PairHash = Pair<H16>;
-    /// In 2D, and in 3D with two vectors side by side; with four in 3D the blocks were
-    /// slower on 1M points (docs/performance-zen5.md).
+    /// The value fills in 2D, and in 3D with two vectors side by side; with four in 3D
+    /// the blocks were slower on 1M points, and so were the fills with the gradient
+    /// (docs/performance-zen5.md).
     #[inline(always)]
-    fn octave_blocks(vectors: usize, dims: usize) -> bool {
-        dims == 2 || (dims == 3 && vectors <= 2)
+    fn octave_blocks(vectors: usize, dims: usize, grads: bool) -> bool {
+        !grads && (dims == 2 || (dims == 3 && vectors <= 2))
     }
 }
 
@@ -168,8 +171,8 @@ impl<K: Kind> Lane for F16<K> {
         K::ahead(vectors, dims)
     }
     #[inline(always)]
-    fn octave_blocks(vectors: usize, dims: usize) -> bool {
-        K::octave_blocks(vectors, dims)
+    fn octave_blocks(vectors: usize, dims: usize, grads: bool) -> bool {
+        K::octave_blocks(vectors, dims, grads)
     }
 
     #[inline(always)]

@@ -167,15 +167,16 @@ pub(crate) trait PointField<L: Lane, const N: usize, const G: usize> {
         let _ = h;
         self.eval(p)
     }
-    /// Whether [`fill_points`] writes [`combine`](Self::combine)`(value, old)` where `old`
-    /// is the output's contents at the point, not the value itself. Not by default.
+    /// Whether [`fill_points`] writes [`combine`](Self::combine)`(value, gradient, old,
+    /// old_g)` where `old` and `old_g` are the outputs' contents at the point, not the value
+    /// and gradient themselves. Not by default.
     const COMBINES: bool = false;
-    /// What is written at a point whose value is `v` and whose output held `old` (where
-    /// [`COMBINES`](Self::COMBINES)).
+    /// What is written at a point whose value is `v` and gradient `g` and whose outputs
+    /// held `old` and `old_g` (where [`COMBINES`](Self::COMBINES)).
     #[inline(always)]
-    fn combine(&self, v: L, old: L) -> L {
-        let _ = old;
-        v
+    fn combine(&self, v: L, g: [L; G], old: L, old_g: [L; G]) -> (L, [L; G]) {
+        let _ = (old, old_g);
+        (v, g)
     }
 }
 
@@ -246,19 +247,26 @@ fn load_at<L: Lane, const N: usize>(inputs: &[&[f32]; N], i: usize) -> [L; N] {
     p
 }
 
-/// `v`, or where the field [`COMBINES`](PointField::COMBINES), `field.combine(v, old)` with
-/// `old` the vector at the start of `out`.
+/// `(v, g)`, or where the field [`COMBINES`](PointField::COMBINES), `field.combine(v, g,
+/// old, old_g)` with `old` and `old_g` the vectors at `i` of `out` and `grads`.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn combined<L: Lane, F: PointField<L, N, G>, const N: usize, const G: usize>(
     field: &F,
-    v: L,
+    (v, g): (L, [L; G]),
     out: &[f32],
-) -> L {
+    grads: &[&mut [f32]; G],
+    i: usize,
+) -> (L, [L; G]) {
     if F::COMBINES {
-        field.combine(v, L::load(out))
+        let w = L::LANES;
+        let mut old_g = g;
+        for k in 0..G {
+            old_g[k] = L::load(&grads[k][i..i + w]);
+        }
+        field.combine(v, g, L::load(&out[i..i + w]), old_g)
     } else {
-        v
+        (v, g)
     }
 }
 
@@ -296,8 +304,7 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
             let j = if i + 2 * w <= n { i + w } else { i };
             let next = field.hashes(load_at(&inputs, j));
             let p = load_at(&inputs, i);
-            let (v, g) = field.eval_ahead(p, &h);
-            let v = combined(field, v, &out[i..i + w]);
+            let (v, g) = combined(field, field.eval_ahead(p, &h), out, &grads, i);
             v.store(&mut out[i..i + w]);
             for k in 0..G {
                 g[k].store(&mut grads[k][i..i + w]);
@@ -307,8 +314,7 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
         }
     }
     while i + w <= n {
-        let (v, g) = field.eval(load_at(&inputs, i));
-        let v = combined(field, v, &out[i..i + w]);
+        let (v, g) = combined(field, field.eval(load_at(&inputs, i)), out, &grads, i);
         v.store(&mut out[i..i + w]);
         for k in 0..G {
             g[k].store(&mut grads[k][i..i + w]);
@@ -326,16 +332,20 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
             p[k] = L::load(&buf[k]);
         }
         let mut o = [0f32; MAX_LANES];
+        let mut og = [[0f32; MAX_LANES]; G];
         if F::COMBINES {
             o[..rem].copy_from_slice(&out[i..]);
+            for k in 0..G {
+                og[k][..rem].copy_from_slice(&grads[k][i..]);
+            }
         }
-        let (v, g) = field.eval(p);
-        let v = combined(field, v, &o);
+        let og = og.each_mut().map(|g| &mut g[..]);
+        let (v, g) = combined(field, field.eval(p), &o, &og, 0);
         v.store(&mut o);
         out[i..].copy_from_slice(&o[..rem]);
         for k in 0..G {
-            g[k].store(&mut o);
-            grads[k][i..].copy_from_slice(&o[..rem]);
+            g[k].store(og[k]);
+            grads[k][i..].copy_from_slice(&og[k][..rem]);
         }
     }
 }

@@ -680,17 +680,21 @@ fn eval_octave_lanes<S: kernel::Strategy, const N: usize>(
     finish(norm, lo, sum)
 }
 
-/// One octave of a fractal's value fill ([`octave_blocks`]): the noise at the points times
-/// the octave's frequency, combined with the sum of the octaves before it, which the output
-/// holds, by [`Octave::value`].
-struct OctaveField<'a, S> {
+/// One octave of a fractal's fill ([`octave_blocks`]): the noise (with `D`, and its
+/// gradient) at the points times the octave's frequency, combined with the sum of the
+/// octaves before it, which the outputs hold, by [`Octave::value`] (with `D`,
+/// [`Octave::value_d`]: the gradient outputs hold the gradient sum, or for `DampedFbm` the
+/// octave gradients `D` so far).
+struct OctaveField<'a, S, const D: bool> {
     octave: Octave,
     freq: f32,
     off: &'a [u32; 4],
     strategy: core::marker::PhantomData<S>,
 }
 
-impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, 0> for OctaveField<'_, S> {
+impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, 0>
+    for OctaveField<'_, S, false>
+{
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
     fn eval(&self, p: [L; N]) -> (L, [L; 0]) {
@@ -712,9 +716,27 @@ impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, 0> for Octav
     const COMBINES: bool = true;
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
-    fn combine(&self, n: L, old: L) -> L {
+    fn combine(&self, n: L, _: [L; 0], old: L, _: [L; 0]) -> (L, [L; 0]) {
         let o = &self.octave;
-        o.value::<L, N>((o.kind, o.last), n, old)
+        (o.value::<L, N>((o.kind, o.last), n, old), [])
+    }
+}
+
+impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, N>
+    for OctaveField<'_, S, true>
+{
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn eval(&self, p: [L; N]) -> (L, [L; N]) {
+        let off = kernel::seed_offsets(self.off);
+        kernel::noise_d::<L, S, N>(scaled(p, self.freq), off)
+    }
+    const COMBINES: bool = true;
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn combine(&self, n: L, g: [L; N], old: L, old_g: [L; N]) -> (L, [L; N]) {
+        let o = &self.octave;
+        o.value_d::<L, N>((o.kind, o.last), n, g, old, old_g)
     }
 }
 
@@ -722,33 +744,39 @@ impl<L: Lane, S: kernel::Strategy, const N: usize> PointField<L, N, 0> for Octav
 /// coordinates and sums (20 KiB in 4D) held in the L1 cache between octaves.
 const BLOCK: usize = 1024;
 
-/// A fractal's value fill (not `DampedFbm`'s, whose terms need the gradients) octave by
-/// octave over blocks of [`BLOCK`] points: each octave a batch fill over the block
-/// ([`OctaveField`]) that adds its term to the sums in `out` (the first to 0, the last
-/// finished), so that the octave's loop is the noise fill's, hashing one vector ahead where
-/// that fill does. Per point, the same operations in the same order as [`eval_carry`]'s, so
-/// the same bits. Lengths must have been checked.
+/// A fractal's fill octave by octave over blocks of [`BLOCK`] points: each octave a batch
+/// fill over the block ([`OctaveField`]) that adds its term to the sums in `out` (the first
+/// to 0, the last finished), and with `G = N` gradient outputs its gradient to the sums
+/// they hold (for `DampedFbm`, whose terms need the octave gradients so far, those; its
+/// value fill, `G = 0`, has nowhere to keep them and does not come here), so that the
+/// octave's loop is the noise fill's, hashing one vector ahead where that fill does. Per
+/// point, the same operations in the same order as [`eval_carry`]'s, so the same bits.
+/// Lengths must have been checked; at least one octave.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
-fn octave_blocks<L: Lane, S: kernel::Strategy, const N: usize>(
+fn octave_blocks<L: Lane, S: kernel::Strategy, const N: usize, const G: usize, const D: bool>(
     f: &Fractal,
     (norm, lo): (f32, f32),
     inputs: [&[f32]; N],
     out: &mut [f32],
-) {
+    grads: &mut [&mut [f32]; G],
+) where
+    for<'a> OctaveField<'a, S, D>: PointField<L, N, G>,
+{
     let off = offsets(f.seed);
     let octaves = f.octave_params().count();
     for (b, out) in out.chunks_mut(BLOCK).enumerate() {
         let at = b * BLOCK;
         let inputs = inputs.map(|s| &s[at..at + out.len()]);
+        let mut grads = grads.each_mut().map(|g| &mut g[at..at + out.len()]);
         for (o, (freq, amp)) in f.octave_params().enumerate() {
-            let field = OctaveField::<S> {
+            let field = OctaveField::<S, D> {
                 octave: Octave::new(f, (o, octaves), (freq, amp), (norm, lo)),
                 freq,
                 off: &off,
                 strategy: core::marker::PhantomData,
             };
-            fill_points::<L, _, N, 0>(inputs, out, &mut [], &field);
+            fill_points::<L, _, N, G>(inputs, out, &mut grads, &field);
         }
     }
 }
@@ -772,16 +800,18 @@ macro_rules! fractal_points {
                 let f = self.0;
                 // The normalization once per call, not once per vector.
                 let scale = f.scale(N);
-                if !$d
-                    && f.kind != FractalKind::DampedFbm
+                // (The damped value fill has nowhere to keep the octave gradients.)
+                if ($d || f.kind != FractalKind::DampedFbm)
                     && f.octaves > 0
-                    && L::octave_blocks(1, N)
+                    && L::octave_blocks(1, N, $d)
                 {
                     match f.hash {
                         HashSource::Compute => {
-                            octave_blocks::<L, Compute, N>(f, scale, inputs, out)
+                            octave_blocks::<L, Compute, N, $g, $d>(f, scale, inputs, out, grads)
                         }
-                        HashSource::Table => octave_blocks::<L, Table, N>(f, scale, inputs, out),
+                        HashSource::Table => {
+                            octave_blocks::<L, Table, N, $g, $d>(f, scale, inputs, out, grads)
+                        }
                     }
                     return;
                 }

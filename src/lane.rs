@@ -163,14 +163,15 @@ pub trait Lane:
         let _ = (vectors, dims);
         false
     }
-    /// Whether a fractal's value fill on `vectors` of these lanes side by side, in `dims`
-    /// axes, runs octave by octave over blocks of points (`fractal::octave_blocks`, whose
-    /// octaves are fills of their own, hashing ahead where [`ahead`](Self::ahead)) rather
-    /// than all octaves per vector: where measured faster. By default where the lanes hash
+    /// Whether a fractal's fill on `vectors` of these lanes side by side, in `dims` axes,
+    /// its value (`grads` false) or its value and gradient (`grads` true), runs octave by
+    /// octave over blocks of points (`fractal::octave_blocks`, whose octaves are fills of
+    /// their own, hashing ahead where [`ahead`](Self::ahead)) rather than all octaves per
+    /// vector: where measured faster. By default the value fills where the lanes hash
     /// ahead (the blocks' gain); a [`Pair`] asks its halves with twice `vectors`.
     #[inline(always)]
-    fn octave_blocks(vectors: usize, dims: usize) -> bool {
-        Self::ahead(vectors, dims)
+    fn octave_blocks(vectors: usize, dims: usize, grads: bool) -> bool {
+        !grads && Self::ahead(vectors, dims)
     }
     /// The kernel's value on these lanes from a cell's axis terms and corner hashes (the
     /// second half of [`noise_kernel`](Self::noise_kernel), for fills that hash one vector
@@ -1132,8 +1133,8 @@ impl<L: Lane> Lane for Pair<L> {
         L::ahead(2 * vectors, dims)
     }
     #[inline(always)]
-    fn octave_blocks(vectors: usize, dims: usize) -> bool {
-        L::octave_blocks(2 * vectors, dims)
+    fn octave_blocks(vectors: usize, dims: usize, grads: bool) -> bool {
+        L::octave_blocks(2 * vectors, dims, grads)
     }
     #[inline(always)]
     fn load(s: &[f32]) -> Self {

@@ -178,15 +178,16 @@ fn fill_lengths(rng: &mut Rng, what: Dispatch) {
     }
 }
 
-/// The fractal value fills at lengths about the blocks of their octave loop (1024 points:
-/// each octave a pass over a block, the sums kept in the output) and the batch widths,
-/// with 1 to 4 octaves, in every dimension, seeded and not, with both hash sources,
-/// against the scalar evaluation.
+/// The fractal fills, values and values with the gradient, at lengths about the blocks of
+/// their octave loop (1024 points: each octave a pass over a block, the sums kept in the
+/// outputs) and the batch widths, with 1 to 4 octaves, in every dimension, seeded and not,
+/// with both hash sources, against the scalar evaluation.
 fn fractal_lengths(rng: &mut Rng, what: Dispatch) {
     for kind in [
         FractalKind::Fbm,
         FractalKind::Turbulence,
         FractalKind::Ridged,
+        FractalKind::DampedFbm,
     ] {
         for (octaves, hash, seed) in [
             (1, HashSource::Compute, 0),
@@ -205,11 +206,34 @@ fn fractal_lengths(rng: &mut Rng, what: Dispatch) {
                         .map(|_| (0..len).map(|_| rng.coord()).collect())
                         .collect();
                     let mut out = vec![f32::NAN; len];
+                    let mut dval = vec![f32::NAN; len];
+                    let mut g = vec![vec![f32::NAN; len]; 4];
+                    let [g0, g1, g2, g3] = &mut g[..] else {
+                        unreachable!()
+                    };
                     match dim {
-                        1 => f.fill1(&cols[0], &mut out),
-                        2 => f.fill2(&cols[0], &cols[1], &mut out),
-                        3 => f.fill3(&cols[0], &cols[1], &cols[2], &mut out),
-                        _ => f.fill4(&cols[0], &cols[1], &cols[2], &cols[3], &mut out),
+                        1 => f
+                            .fill1(&cols[0], &mut out)
+                            .and(f.fill1_d(&cols[0], &mut dval, [g0])),
+                        2 => f.fill2(&cols[0], &cols[1], &mut out).and(f.fill2_d(
+                            &cols[0],
+                            &cols[1],
+                            &mut dval,
+                            [g0, g1],
+                        )),
+                        3 => f
+                            .fill3(&cols[0], &cols[1], &cols[2], &mut out)
+                            .and(f.fill3_d(&cols[0], &cols[1], &cols[2], &mut dval, [g0, g1, g2])),
+                        _ => f
+                            .fill4(&cols[0], &cols[1], &cols[2], &cols[3], &mut out)
+                            .and(f.fill4_d(
+                                &cols[0],
+                                &cols[1],
+                                &cols[2],
+                                &cols[3],
+                                &mut dval,
+                                [g0, g1, g2, g3],
+                            )),
                     }
                     .expect("equal lengths");
                     for i in 0..len {
@@ -218,6 +242,17 @@ fn fractal_lengths(rng: &mut Rng, what: Dispatch) {
                             same_bits(out[i], scalar(&f, dim, &p)),
                             "{what:?} {f:?} fill{dim} of {len} [{i}] at {p:?}"
                         );
+                        let (v, d) = eval_d::<f32>(&f, dim, &p);
+                        assert!(
+                            same_bits(dval[i], v),
+                            "{what:?} {f:?} fill{dim}_d of {len} [{i}] at {p:?}"
+                        );
+                        for k in 0..dim {
+                            assert!(
+                                same_bits(g[k][i], d[k]),
+                                "{what:?} {f:?} fill{dim}_d of {len} [{i}] d/d{k} at {p:?}"
+                            );
+                        }
                     }
                 }
             }

@@ -929,6 +929,26 @@ pub fn main() {
                 flush(pend, &mut out, &mut log, &mut rows);
             }
 
+            // The fBm with its gradient (`Fractal::fill2_d`, `fill3_d`; no peer has one):
+            // mnoise's rows alone, each with gradient buffers of its own (the checksum is
+            // of the values).
+            if oct != 1 {
+                for dim in [2usize, 3] {
+                    let w = format!("scat{dim} {nm} {tag} deriv");
+                    let mut pend: Vec<Pending> = Vec::new();
+                    let mut g = vec![vec![0.0f32; n]; 3];
+                    let api = if dim == 2 { "Fractal::fill2_d" } else { "Fractal::fill3_d" };
+                    let fill = move |o: &mut [f32]| {
+                        let [a, b, c] = &mut g[..] else { unreachable!() };
+                        if dim == 2 { fr.fill2_d(xs, ys, o, [a, b]) } else { fr.fill3_d(xs, ys, zs, o, [a, b, c]) }
+                            .unwrap()
+                    };
+                    pend.extend(mnoise_rows(&w, api, None, fill.clone()));
+                    pend.extend(two_vectors_row(&w, api, fill));
+                    flush(pend, &mut out, &mut log, &mut rows);
+                }
+            }
+
             // Every hash source on every path this CPU has (one octave, 4096 points): the
             // fill with a dispatch cap and a `HashSource`; the name says what runs.
             if oct == 1 && n == 4096 {
