@@ -132,8 +132,8 @@ impl Lane for F8 {
         vectors == 2 && dims == 3
     }
     /// The value fills where these lanes hash ahead (3D), and the fills with the gradient
-    /// in 3D: 12 to 16% faster at 4096 and 1M points, where in 2D and 4D they were level
-    /// or slower (docs/performance-zen5.md).
+    /// in 3D (7 to 14% faster; not taken in 2D and 4D, not measured faster there;
+    /// docs/performance-zen5.md).
     #[inline(always)]
     fn octave_blocks(vectors: usize, dims: usize, grads: bool) -> bool {
         if grads {

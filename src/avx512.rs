@@ -86,11 +86,15 @@ pub(crate) trait Kind: Copy + 'static {
         false
     }
     /// [`Lane::octave_blocks`] for these lanes: by default the value fills where they hash
-    /// ahead. Not the fills with the gradient: in 2D and 3D 7 to 13% faster at 4096 points,
-    /// level or slower (up to 20%) at 1M (docs/performance-zen5.md).
+    /// ahead, and the fills with the gradient in 2D and 3D (faster at 4096 points, level at
+    /// 1M; 4D not measured; docs/performance-zen5.md).
     #[inline(always)]
     fn octave_blocks(vectors: usize, dims: usize, grads: bool) -> bool {
-        !grads && Self::ahead(vectors, dims)
+        if grads {
+            dims == 2 || dims == 3
+        } else {
+            Self::ahead(vectors, dims)
+        }
     }
 }
 
@@ -118,12 +122,16 @@ pub(crate) enum Vbmi {}
 impl Kind for Vbmi {
     type Hash = H16;
     type PairHash = Pair<H16>;
-    /// The value fills in 2D, and in 3D with two vectors side by side; with four in 3D
-    /// the blocks were slower on 1M points, and so were the fills with the gradient
-    /// (docs/performance-zen5.md).
+    /// The value fills in 2D, and in 3D with two vectors side by side (with four in 3D
+    /// the blocks were slower on 1M points); the fills with the gradient in 2D and 3D, as
+    /// [`Kind`]'s default (docs/performance-zen5.md).
     #[inline(always)]
     fn octave_blocks(vectors: usize, dims: usize, grads: bool) -> bool {
-        !grads && (dims == 2 || (dims == 3 && vectors <= 2))
+        if grads {
+            dims == 2 || dims == 3
+        } else {
+            dims == 2 || (dims == 3 && vectors <= 2)
+        }
     }
 }
 
