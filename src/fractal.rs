@@ -524,10 +524,10 @@ fn scaled<L: Lane, const N: usize>(p: [L; N], freq: f32) -> [L; N] {
     q
 }
 
-/// The fractal at `p` on lanes `L` and, with `D`, its gradient (every path but the value
-/// grid and the value batch fills of the kinds other than `DampedFbm`, which sum octave by
-/// octave with the same operations: [`octave_grids`], [`octave_blocks`]). The order of
-/// operations is the one of [`Fractal`]'s docs.
+/// The fractal at `p` on lanes `L` and, with `D`, its gradient (every path but the grids
+/// and the batch fills on the lanes that take [`octave_blocks`], which sum octave by octave
+/// with the same operations: [`octave_grids`], [`octave_blocks`]). The order of operations
+/// is the one of [`Fractal`]'s docs.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn eval_carry<L: Lane, S: kernel::Strategy, const N: usize, const D: bool>(
