@@ -292,6 +292,47 @@ pub mod fractal {
     }
 }
 
+/// The fill with the gradient of dimension `$dim` of `$f` (a `ModifiedNoise` or a
+/// `Fractal`: both have `fill1_d..fill4_d`) at the points of `$cols`, against `$want(p) ->
+/// (value, gradient)` at each point; `$what` names the case in a failure.
+macro_rules! check_fill_d {
+    ($f:expr, $dim:expr, $cols:expr, $want:expr, $what:expr) => {{
+        let (f, dim, cols) = (&$f, $dim, &$cols);
+        let len = cols[0].len();
+        let mut val = vec![f32::NAN; len];
+        let mut g = vec![vec![f32::NAN; len]; 4];
+        let [g0, g1, g2, g3] = &mut g[..] else {
+            unreachable!()
+        };
+        match dim {
+            1 => f.fill1_d(&cols[0], &mut val, [g0]),
+            2 => f.fill2_d(&cols[0], &cols[1], &mut val, [g0, g1]),
+            3 => f.fill3_d(&cols[0], &cols[1], &cols[2], &mut val, [g0, g1, g2]),
+            _ => f.fill4_d(
+                &cols[0],
+                &cols[1],
+                &cols[2],
+                &cols[3],
+                &mut val,
+                [g0, g1, g2, g3],
+            ),
+        }
+        .expect("equal lengths");
+        for i in 0..len {
+            let p: Vec<f32> = cols.iter().map(|c| c[i]).collect();
+            let (v, d) = $want(&p);
+            let what = $what;
+            assert!(same(val[i], v), "{what} fill{dim}_d [{i}] value at {p:?}");
+            for k in 0..dim {
+                assert!(
+                    same(g[k][i], d[k]),
+                    "{what} fill{dim}_d [{i}] d/d{k} at {p:?}"
+                );
+            }
+        }
+    }};
+}
+
 /// The fuzz entry for the fills: a batch of a random length, and a random grid filled
 /// whole and as tiles, against per-point scalar evaluation.
 pub fn fuzz_fills(data: &[u8]) {
@@ -335,39 +376,13 @@ pub fn fuzz_fills(data: &[u8]) {
         );
     }
     // The fill with derivatives, against the scalar `noiseN_d`.
-    let mut val = vec![0.0; len];
-    let mut g = vec![vec![0.0; len]; 4];
-    let [g0, g1, g2, g3] = &mut g[..] else {
-        unreachable!()
-    };
-    match dim {
-        1 => n.fill1_d(&cols[0], &mut val, [g0]),
-        2 => n.fill2_d(&cols[0], &cols[1], &mut val, [g0, g1]),
-        3 => n.fill3_d(&cols[0], &cols[1], &cols[2], &mut val, [g0, g1, g2]),
-        _ => n.fill4_d(
-            &cols[0],
-            &cols[1],
-            &cols[2],
-            &cols[3],
-            &mut val,
-            [g0, g1, g2, g3],
-        ),
-    }
-    .expect("equal lengths");
-    for i in 0..len {
-        let p: Vec<f32> = cols.iter().map(|c| c[i]).collect();
-        let (v, d) = seeded_d(&n, dim, &p);
-        assert!(
-            same(val[i], v),
-            "fill{dim}_d seed {seed:#x} [{i}] value at {p:?}"
-        );
-        for k in 0..dim {
-            assert!(
-                same(g[k][i], d[k]),
-                "fill{dim}_d seed {seed:#x} [{i}] d/d{k} at {p:?}"
-            );
-        }
-    }
+    check_fill_d!(
+        n,
+        dim,
+        cols,
+        |p: &[f32]| seeded_d(&n, dim, p),
+        format_args!("seed {seed:#x}")
+    );
     // Grid: small sizes, arbitrary origin and step, split into tiles at random offsets.
     let mut size = [1usize; 4];
     let mut origin = [0f32; 4];
@@ -519,39 +534,13 @@ pub fn fuzz_fractals(data: &[u8]) {
             "{fr:?} fill{dim} of {len} [{i}] at {p:?}"
         );
     }
-    let mut val = vec![f32::NAN; len];
-    let mut g = vec![vec![f32::NAN; len]; 4];
-    let [g0, g1, g2, g3] = &mut g[..] else {
-        unreachable!()
-    };
-    match dim {
-        1 => fr.fill1_d(&cols[0], &mut val, [g0]),
-        2 => fr.fill2_d(&cols[0], &cols[1], &mut val, [g0, g1]),
-        3 => fr.fill3_d(&cols[0], &cols[1], &cols[2], &mut val, [g0, g1, g2]),
-        _ => fr.fill4_d(
-            &cols[0],
-            &cols[1],
-            &cols[2],
-            &cols[3],
-            &mut val,
-            [g0, g1, g2, g3],
-        ),
-    }
-    .expect("equal lengths");
-    for i in 0..len {
-        let p = point(i);
-        let (v, d) = fractal::eval_d(&fr, dim, &p);
-        assert!(
-            same(val[i], v),
-            "{fr:?} fill{dim}_d of {len} [{i}] value at {p:?}"
-        );
-        for k in 0..dim {
-            assert!(
-                same(g[k][i], d[k]),
-                "{fr:?} fill{dim}_d of {len} [{i}] d/d{k} at {p:?}"
-            );
-        }
-    }
+    check_fill_d!(
+        fr,
+        dim,
+        cols,
+        |p: &[f32]| fractal::eval_d(&fr, dim, p),
+        format_args!("{fr:?} of {len}")
+    );
     // A small grid at an arbitrary origin and step, values and gradient.
     let mut size = [1usize; 4];
     let mut origin = [0f32; 4];
