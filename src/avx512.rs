@@ -127,11 +127,7 @@ impl Kind for Vbmi {
     /// [`Kind`]'s default (docs/performance-zen5.md).
     #[inline(always)]
     fn octave_blocks(vectors: usize, dims: usize, grads: bool) -> bool {
-        if grads {
-            dims == 2 || dims == 3
-        } else {
-            dims == 2 || (dims == 3 && vectors <= 2)
-        }
+        dims == 2 || (dims == 3 && (grads || vectors <= 2))
     }
 }
 

@@ -206,34 +206,11 @@ fn fractal_lengths(rng: &mut Rng, what: Dispatch) {
                         .map(|_| (0..len).map(|_| rng.coord()).collect())
                         .collect();
                     let mut out = vec![f32::NAN; len];
-                    let mut dval = vec![f32::NAN; len];
-                    let mut g = vec![vec![f32::NAN; len]; 4];
-                    let [g0, g1, g2, g3] = &mut g[..] else {
-                        unreachable!()
-                    };
                     match dim {
-                        1 => f
-                            .fill1(&cols[0], &mut out)
-                            .and(f.fill1_d(&cols[0], &mut dval, [g0])),
-                        2 => f.fill2(&cols[0], &cols[1], &mut out).and(f.fill2_d(
-                            &cols[0],
-                            &cols[1],
-                            &mut dval,
-                            [g0, g1],
-                        )),
-                        3 => f
-                            .fill3(&cols[0], &cols[1], &cols[2], &mut out)
-                            .and(f.fill3_d(&cols[0], &cols[1], &cols[2], &mut dval, [g0, g1, g2])),
-                        _ => f
-                            .fill4(&cols[0], &cols[1], &cols[2], &cols[3], &mut out)
-                            .and(f.fill4_d(
-                                &cols[0],
-                                &cols[1],
-                                &cols[2],
-                                &cols[3],
-                                &mut dval,
-                                [g0, g1, g2, g3],
-                            )),
+                        1 => f.fill1(&cols[0], &mut out),
+                        2 => f.fill2(&cols[0], &cols[1], &mut out),
+                        3 => f.fill3(&cols[0], &cols[1], &cols[2], &mut out),
+                        _ => f.fill4(&cols[0], &cols[1], &cols[2], &cols[3], &mut out),
                     }
                     .expect("equal lengths");
                     for i in 0..len {
@@ -242,18 +219,13 @@ fn fractal_lengths(rng: &mut Rng, what: Dispatch) {
                             same_bits(out[i], scalar(&f, dim, &p)),
                             "{what:?} {f:?} fill{dim} of {len} [{i}] at {p:?}"
                         );
-                        let (v, d) = eval_d::<f32>(&f, dim, &p);
-                        assert!(
-                            same_bits(dval[i], v),
-                            "{what:?} {f:?} fill{dim}_d of {len} [{i}] at {p:?}"
-                        );
-                        for k in 0..dim {
-                            assert!(
-                                same_bits(g[k][i], d[k]),
-                                "{what:?} {f:?} fill{dim}_d of {len} [{i}] d/d{k} at {p:?}"
-                            );
-                        }
                     }
+                    props::check_fill_d(
+                        &f,
+                        &cols,
+                        |p| eval_d::<f32>(&f, dim, p),
+                        format_args!("{what:?} {f:?} of {len}"),
+                    );
                 }
             }
         }

@@ -292,45 +292,58 @@ pub mod fractal {
     }
 }
 
-/// The fill with the gradient of dimension `$dim` of `$f` (a `ModifiedNoise` or a
-/// `Fractal`: both have `fill1_d..fill4_d`) at the points of `$cols`, against `$want(p) ->
-/// (value, gradient)` at each point; `$what` names the case in a failure.
-macro_rules! check_fill_d {
-    ($f:expr, $dim:expr, $cols:expr, $want:expr, $what:expr) => {{
-        let (f, dim, cols) = (&$f, $dim, &$cols);
-        let len = cols[0].len();
-        let mut val = vec![f32::NAN; len];
-        let mut g = vec![vec![f32::NAN; len]; 4];
-        let [g0, g1, g2, g3] = &mut g[..] else {
-            unreachable!()
-        };
-        match dim {
-            1 => f.fill1_d(&cols[0], &mut val, [g0]),
-            2 => f.fill2_d(&cols[0], &cols[1], &mut val, [g0, g1]),
-            3 => f.fill3_d(&cols[0], &cols[1], &cols[2], &mut val, [g0, g1, g2]),
-            _ => f.fill4_d(
-                &cols[0],
-                &cols[1],
-                &cols[2],
-                &cols[3],
-                &mut val,
-                [g0, g1, g2, g3],
-            ),
-        }
-        .expect("equal lengths");
-        for i in 0..len {
-            let p: Vec<f32> = cols.iter().map(|c| c[i]).collect();
-            let (v, d) = $want(&p);
-            let what = $what;
-            assert!(same(val[i], v), "{what} fill{dim}_d [{i}] value at {p:?}");
-            for k in 0..dim {
-                assert!(
-                    same(g[k][i], d[k]),
-                    "{what} fill{dim}_d [{i}] d/d{k} at {p:?}"
-                );
+/// The fills with the gradient, `fill1_d..fill4_d`, of `ModifiedNoise` and `Fractal`
+/// (which share no trait of the crate's) by dimension.
+pub trait FillD {
+    /// `fill{dim}_d` at the points of `cols` (one slice per axis).
+    fn fill_d(&self, cols: &[Vec<f32>], val: &mut [f32], g: &mut [Vec<f32>]);
+}
+
+macro_rules! fill_d {
+    ($t:ty) => {
+        impl FillD for $t {
+            fn fill_d(&self, c: &[Vec<f32>], val: &mut [f32], g: &mut [Vec<f32>]) {
+                let [g0, g1, g2, g3, ..] = g else {
+                    unreachable!()
+                };
+                match c.len() {
+                    1 => self.fill1_d(&c[0], val, [g0]),
+                    2 => self.fill2_d(&c[0], &c[1], val, [g0, g1]),
+                    3 => self.fill3_d(&c[0], &c[1], &c[2], val, [g0, g1, g2]),
+                    _ => self.fill4_d(&c[0], &c[1], &c[2], &c[3], val, [g0, g1, g2, g3]),
+                }
+                .expect("equal lengths");
             }
         }
-    }};
+    };
+}
+fill_d!(ModifiedNoise);
+fill_d!(mnoise::Fractal);
+
+/// `f`'s fill with the gradient at the points of `cols` (of dimension `cols.len()`) against
+/// `want(p) -> (value, gradient)` at each point, bit for bit (NaN equal to NaN); `what`
+/// names the case in a failure.
+pub fn check_fill_d(
+    f: &impl FillD,
+    cols: &[Vec<f32>],
+    want: impl Fn(&[f32]) -> (f32, Vec<f32>),
+    what: impl std::fmt::Display,
+) {
+    let (dim, len) = (cols.len(), cols[0].len());
+    let mut val = vec![f32::NAN; len];
+    let mut g = vec![vec![f32::NAN; len]; 4];
+    f.fill_d(cols, &mut val, &mut g);
+    for i in 0..len {
+        let p: Vec<f32> = cols.iter().map(|c| c[i]).collect();
+        let (v, d) = want(&p);
+        assert!(same(val[i], v), "{what} fill{dim}_d [{i}] value at {p:?}");
+        for k in 0..dim {
+            assert!(
+                same(g[k][i], d[k]),
+                "{what} fill{dim}_d [{i}] d/d{k} at {p:?}"
+            );
+        }
+    }
 }
 
 /// The fuzz entry for the fills: a batch of a random length, and a random grid filled
@@ -376,12 +389,11 @@ pub fn fuzz_fills(data: &[u8]) {
         );
     }
     // The fill with derivatives, against the scalar `noiseN_d`.
-    check_fill_d!(
-        n,
-        dim,
-        cols,
-        |p: &[f32]| seeded_d(&n, dim, p),
-        format_args!("seed {seed:#x}")
+    check_fill_d(
+        &n,
+        &cols,
+        |p| seeded_d(&n, dim, p),
+        format_args!("seed {seed:#x}"),
     );
     // Grid: small sizes, arbitrary origin and step, split into tiles at random offsets.
     let mut size = [1usize; 4];
@@ -534,12 +546,11 @@ pub fn fuzz_fractals(data: &[u8]) {
             "{fr:?} fill{dim} of {len} [{i}] at {p:?}"
         );
     }
-    check_fill_d!(
-        fr,
-        dim,
-        cols,
-        |p: &[f32]| fractal::eval_d(&fr, dim, p),
-        format_args!("{fr:?} of {len}")
+    check_fill_d(
+        &fr,
+        &cols,
+        |p| fractal::eval_d(&fr, dim, p),
+        format_args!("{fr:?} of {len}"),
     );
     // A small grid at an arbitrary origin and step, values and gradient.
     let mut size = [1usize; 4];
