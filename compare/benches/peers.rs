@@ -936,10 +936,10 @@ pub fn main() {
                 for dim in [2usize, 3] {
                     let w = format!("scat{dim} {nm} {tag} deriv");
                     let mut pend: Vec<Pending> = Vec::new();
-                    let mut g = vec![vec![0.0f32; n]; 3];
+                    let mut g: [Vec<f32>; 3] = std::array::from_fn(|_| vec![0.0; n]);
                     let api = if dim == 2 { "Fractal::fill2_d" } else { "Fractal::fill3_d" };
                     let fill = move |o: &mut [f32]| {
-                        let [a, b, c] = &mut g[..] else { unreachable!() };
+                        let [a, b, c] = &mut g;
                         if dim == 2 { fr.fill2_d(xs, ys, o, [a, b]) } else { fr.fill3_d(xs, ys, zs, o, [a, b, c]) }
                             .unwrap()
                     };
