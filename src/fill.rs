@@ -3,6 +3,7 @@
 //! The dispatch layer (`dispatch.rs`) picks the lanes; the public fills are in `entry.rs`.
 
 use core::fmt;
+use core::ops::Range;
 
 use crate::kernel::{self, Compute, Table};
 use crate::lane::{Batch, Job, Lane, MAX_LANES};
@@ -270,9 +271,82 @@ fn combined<L: Lane, F: PointField<L, N, G>, const N: usize, const G: usize>(
     }
 }
 
+/// Scratch arrays on a cache-line boundary, so that no vector load of them is split
+/// across two lines (the grids' scratch, the batch fills' last partial vector). A function
+/// with one on its stack realigns its frame to 64 bytes, and then LLVM's 32- and 64-byte
+/// vector spills are aligned too, whatever the caller's stack alignment.
+#[repr(C, align(64))]
+pub(crate) struct Aligned<T>(pub(crate) T);
+
+impl<T> core::ops::Deref for Aligned<T> {
+    type Target = T;
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn deref(&self) -> &T {
+        &self.0
+    }
+}
+
+impl<T> core::ops::DerefMut for Aligned<T> {
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn deref_mut(&mut self) -> &mut T {
+        &mut self.0
+    }
+}
+
+impl<T, const K: usize> AsMut<[T]> for Aligned<[T; K]> {
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn as_mut(&mut self) -> &mut [T] {
+        &mut self.0
+    }
+}
+
+/// `s[r]` of each slice. (The slicing helpers below are generic over the array length
+/// only: a closure passed to `array::map` in a generic fill is a type of its own in each
+/// instance of the fill, and so is `map`'s machinery, which was a fifth of the library's
+/// LLVM IR, `cargo llvm-lines --release --lib`, before they took its place.)
+#[inline(always)]
+pub(crate) fn cut<const N: usize>(s: [&[f32]; N], r: Range<usize>) -> [&[f32]; N] {
+    s.map(|s| &s[r.clone()])
+}
+
+/// `s[r]` of each mutable slice.
+#[inline(always)]
+pub(crate) fn cut_mut<'a, const N: usize>(
+    s: &'a mut [&mut [f32]; N],
+    r: Range<usize>,
+) -> [&'a mut [f32]; N] {
+    s.each_mut().map(|s| &mut s[r.clone()])
+}
+
+/// The first `len` values of each vector-sized buffer.
+#[inline(always)]
+pub(crate) fn slices<const N: usize>(b: &[[f32; MAX_LANES]; N], len: usize) -> [&[f32]; N] {
+    b.each_ref().map(|b| &b[..len])
+}
+
+/// The first `len` values of each vector-sized buffer, mutable.
+#[inline(always)]
+pub(crate) fn slices_mut<const N: usize>(
+    b: &mut [[f32; MAX_LANES]; N],
+    len: usize,
+) -> [&mut [f32]; N] {
+    b.each_mut().map(|b| &mut b[..len])
+}
+
 /// `out[i], grads[..][i] = field(inputs[..][i])` on `L` lanes (the value combined with
 /// `out[i]` where the field [`COMBINES`](PointField::COMBINES)); the last partial vector is
 /// padded with zeros and only its real lanes are written. Lengths must have been checked.
+///
+/// The kernel is inlined once: the whole vectors and the padded last one are two passes of
+/// one loop over [`vectors`], not a loop and a copy of it for the tail. (Everything here is
+/// inlined into the dispatched entry functions, so each copy of the kernel is compiled once
+/// per fill, lane type and hash source. With the tail's own copy, `cargo build --release
+/// --lib` of the library alone took 155 and 167 s on a 2-vCPU Zen 5, against 86 and 98 s
+/// with one copy, run in turn; its machine code 3.85 MB against 2.54 MB. The executed
+/// instructions per sample moved by -2.4% to +1.0%, `cargo bench --bench instructions`.)
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const G: usize>(
@@ -283,19 +357,80 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
 ) {
     // The tail's buffers hold one vector (a build error, not a short buffer, otherwise).
     const { assert!(L::LANES <= MAX_LANES) };
+    if const { L::LANES == 1 } {
+        // No partial vector, and no buffers for one (the scalar lane, on thumbv7em: with
+        // them, the realigned frame took a register from the loop, and `fill4` executed
+        // 2168.0 instead of 2143.8 instructions per point, `python3 tools/count.py` in
+        // `examples/firmware`).
+        vectors(inputs, out, grads, field);
+        return;
+    }
+    let w = L::LANES;
+    let n = out.len();
+    let full = n - n % w;
+    let rem = n - full;
+    // The last partial vector: its points padded with zeros and, where the field combines,
+    // the outputs it combines with.
+    let mut buf = Aligned([[0f32; MAX_LANES]; N]);
+    let mut o = Aligned([0f32; MAX_LANES]);
+    let mut og = Aligned([[0f32; MAX_LANES]; G]);
+    if rem > 0 {
+        for k in 0..N {
+            buf[k][..rem].copy_from_slice(&inputs[k][full..n]);
+        }
+        if F::COMBINES {
+            o[..rem].copy_from_slice(&out[full..]);
+            for k in 0..G {
+                og[k][..rem].copy_from_slice(&grads[k][full..n]);
+            }
+        }
+    }
+    for tail in [false, true] {
+        if tail && rem == 0 {
+            break;
+        }
+        let (ins, o, mut g) = if tail {
+            (slices(&buf, w), &mut o[..w], slices_mut(&mut og, w))
+        } else {
+            (
+                cut(inputs, 0..full),
+                &mut out[..full],
+                cut_mut(grads, 0..full),
+            )
+        };
+        vectors(ins, o, &mut g, field);
+    }
+    if rem > 0 {
+        out[full..].copy_from_slice(&o[..rem]);
+        for k in 0..G {
+            grads[k][full..].copy_from_slice(&og[k][..rem]);
+        }
+    }
+}
+
+/// [`fill_points`] on whole vectors: `out.len()` is a multiple of `L::LANES`, and each
+/// slice is as long as `out`.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
+fn vectors<L: Lane, F: PointField<L, N, G>, const N: usize, const G: usize>(
+    inputs: [&[f32]; N],
+    out: &mut [f32],
+    grads: &mut [&mut [f32]; G],
+    field: &F,
+) {
     let w = L::LANES;
     let n = out.len();
     // Every slice cut to `n` (the callers checked that the lengths are equal, so this cuts
     // nothing), so that the loop's slices of `i..i + w` need no bounds checks and
     // the loads no fallback (before, a compare and branch per slice and vector and a
     // zeroed register per load: commit 218022c, `cargo bench --bench instructions`).
-    let mut inputs = inputs;
-    for s in &mut inputs {
-        *s = &s[..n];
-    }
-    let grads = grads.each_mut().map(|g| &mut g[..n]);
+    let inputs = cut(inputs, 0..n);
+    let grads = cut_mut(grads, 0..n);
     let mut i = 0;
-    if F::AHEAD && L::ahead(1, N) && n >= w {
+    if F::AHEAD && L::ahead(1, N) {
+        if n < w {
+            return;
+        }
         // The hashes of the vector at `i` come from the iteration before (the first from
         // here); each iteration hashes the next vector (the last one hashes its own again,
         // so that the loop has one body), then blends its own.
@@ -312,40 +447,14 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
             h = next;
             i += w;
         }
-    }
-    while i + w <= n {
-        let (v, g) = combined(field, field.eval(load_at(&inputs, i)), out, &grads, i);
-        v.store(&mut out[i..i + w]);
-        for k in 0..G {
-            g[k].store(&mut grads[k][i..i + w]);
-        }
-        i += w;
-    }
-    if i < n {
-        let rem = n - i;
-        let mut buf = [[0f32; MAX_LANES]; N];
-        for k in 0..N {
-            buf[k][..rem].copy_from_slice(&inputs[k][i..]);
-        }
-        let mut p = [L::splat(0.0); N];
-        for k in 0..N {
-            p[k] = L::load(&buf[k]);
-        }
-        let mut o = [0f32; MAX_LANES];
-        let mut og = [[0f32; MAX_LANES]; G];
-        if F::COMBINES {
-            o[..rem].copy_from_slice(&out[i..]);
+    } else {
+        while i + w <= n {
+            let (v, g) = combined(field, field.eval(load_at(&inputs, i)), out, &grads, i);
+            v.store(&mut out[i..i + w]);
             for k in 0..G {
-                og[k][..rem].copy_from_slice(&grads[k][i..]);
+                g[k].store(&mut grads[k][i..i + w]);
             }
-        }
-        let og = og.each_mut().map(|g| &mut g[..]);
-        let (v, g) = combined(field, field.eval(p), &o, &og, 0);
-        v.store(&mut o);
-        out[i..].copy_from_slice(&o[..rem]);
-        for k in 0..G {
-            g[k].store(og[k]);
-            grads[k][i..].copy_from_slice(&og[k][..rem]);
+            i += w;
         }
     }
 }

@@ -1,6 +1,6 @@
 //! Fractal sums of octaves: fBm, turbulence and ridged noise, on every path.
 
-use crate::fill::{HashSource, PointField, Points, fill_points};
+use crate::fill::{HashSource, PointField, Points, cut, cut_mut, fill_points};
 #[cfg(not(target_os = "none"))]
 use crate::grid::EmitLoop;
 use crate::grid::{Emit, GradFill, Grid, GridFill, GridScratch, grid_chunks, grid_fill};
@@ -767,8 +767,8 @@ fn octave_blocks<L: Lane, S: kernel::Strategy, const N: usize, const G: usize, c
     let octaves = f.octave_params().count();
     for (b, out) in out.chunks_mut(BLOCK).enumerate() {
         let at = b * BLOCK;
-        let inputs = inputs.map(|s| &s[at..at + out.len()]);
-        let mut grads = grads.each_mut().map(|g| &mut g[at..at + out.len()]);
+        let inputs = cut(inputs, at..at + out.len());
+        let mut grads = cut_mut(grads, at..at + out.len());
         for (o, (freq, amp)) in f.octave_params().enumerate() {
             let field = OctaveField::<S, D> {
                 octave: Octave::new(f, (o, octaves), (freq, amp), (norm, lo)),

@@ -5,7 +5,7 @@
 
 use core::fmt;
 
-use crate::fill::{HashSource, NoisePoints, Points};
+use crate::fill::{Aligned, HashSource, NoisePoints, Points, cut_mut, slices_mut};
 use crate::hash::{PERIOD, perm};
 use crate::kernel::{self, Axis, MAX_CORNERS, axis, fade_slope, per_corner};
 use crate::lane::{Dim, HashLanes, Isa, Job, Lane, MAX_LANES, Pair};
@@ -238,36 +238,6 @@ pub(crate) trait GridScratch {
     fn sums() -> Self::Sums;
 }
 
-/// Scratch arrays on a cache-line boundary, so that no vector load of them is split
-/// across two lines.
-#[repr(C, align(64))]
-pub(crate) struct Aligned<T>(T);
-
-impl<T> core::ops::Deref for Aligned<T> {
-    type Target = T;
-    #[cfg_attr(not(debug_assertions), inline(always))]
-    #[cfg_attr(debug_assertions, inline)]
-    fn deref(&self) -> &T {
-        &self.0
-    }
-}
-
-impl<T> core::ops::DerefMut for Aligned<T> {
-    #[cfg_attr(not(debug_assertions), inline(always))]
-    #[cfg_attr(debug_assertions, inline)]
-    fn deref_mut(&mut self) -> &mut T {
-        &mut self.0
-    }
-}
-
-impl<T, const K: usize> AsMut<[T]> for Aligned<[T; K]> {
-    #[cfg_attr(not(debug_assertions), inline(always))]
-    #[cfg_attr(debug_assertions, inline)]
-    fn as_mut(&mut self) -> &mut [T] {
-        &mut self.0
-    }
-}
-
 macro_rules! grid_scratch {
     ($($n:literal: $cols:literal, $sums:literal;)*) => {$(
         impl GridScratch for Dim<$n> {
@@ -336,7 +306,7 @@ fn grid_corner_terms<L: Lane, const N: usize, const C: usize>(
     v: usize,
 ) -> (L, L::Bits) {
     let zero = L::splat(0.0);
-    if C >= 1 << N {
+    if const { C >= 1 << N } {
         return (zero, zero.to_bits());
     }
     let base = if N >= 3 {
@@ -560,7 +530,7 @@ fn grid_slope<L: Lane, const N: usize, const C: usize>(
     k: usize,
     (f, f1): (L, L),
 ) -> L {
-    if C >= 1 << N {
+    if const { C >= 1 << N } {
         return L::splat(0.0);
     }
     let w = L::load_bits(&words[(C * N + k) * cols + v..]);
@@ -868,7 +838,7 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                                 let v = j * lanes;
                                 let (n, g) = grid_value_d::<L, N>(words, sums, x, v, last, (s, ds));
                                 let a = base + v;
-                                let gs = grads.each_mut().map(|d| &mut d[a..a + lanes]);
+                                let gs = cut_mut(grads, a..a + lanes);
                                 store_d(emit, (n, g), &mut out[a..a + lanes], gs);
                             }
                             if full * lanes < cols {
@@ -882,7 +852,7 @@ pub(crate) fn grid_fill<L: Lane, const N: usize, const G: usize>(
                                 for (t, d) in gt.iter_mut().zip(grads.iter()) {
                                     t[..b - a].copy_from_slice(&d[a..b]);
                                 }
-                                store_d(emit, (n, g), &mut o, gt.each_mut().map(|t| &mut t[..]));
+                                store_d(emit, (n, g), &mut o, slices_mut(&mut gt, MAX_LANES));
                                 out[a..b].copy_from_slice(&o[..b - a]);
                                 for (t, d) in gt.iter().zip(grads.iter_mut()) {
                                     d[a..b].copy_from_slice(&t[..b - a]);
@@ -1136,7 +1106,7 @@ pub(crate) fn grid_chunks<L: Lane, const N: usize, const G: usize>(
             for (i, c) in inputs.iter_mut().zip(&coords) {
                 *i = &c[..cols];
             }
-            let mut g = grads.each_mut().map(|g| &mut g[base..base + cols]);
+            let mut g = cut_mut(grads, base..base + cols);
             points.run::<L>(inputs, &mut out[base..base + cols], &mut g);
             c0 += cols;
         }

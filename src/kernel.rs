@@ -169,10 +169,10 @@ impl Strategy for Compute {
             first: bool,
         ) -> L::Bits {
             let mut h = L::Hash::zero();
-            if C < 1 << N {
+            if const { C < 1 << N } {
                 // The last axis' step, then the others' (the loop of one step less).
                 let o = ((C >> (N - 1)) & 1) as u32;
-                h = if first && N > 1 {
+                h = if first && const { N > 1 } {
                     L::Hash::first(i[N - 1], o)
                 } else {
                     L::Hash::step(i[N - 1], o, h)
@@ -248,11 +248,11 @@ fn corner<L: Lane, S: Strategy, const N: usize, const C: usize>(
     // (Plain code, no closures, in the kernel: a closure cannot be `#[inline(always)]` on
     // stable Rust, and the AVX2 path of `avx2.rs` needs the kernel inlined into its
     // `#[target_feature]` entry function.)
-    if C >= 1 << N {
+    if const { C >= 1 << N } {
         return L::splat(0.0);
     }
     let mut sum = corner_term::<L, S, C>(&ax[0], h, 0, lookup);
-    if N <= 2 {
+    if const { N <= 2 } {
         for (k, a) in ax.iter().enumerate().skip(1) {
             sum = sum + corner_term::<L, S, C>(a, h, k, lookup);
         }
@@ -518,7 +518,7 @@ fn corner_slope<L: Lane, S: Strategy, const N: usize, const C: usize>(
     k: usize,
     lookup: bool,
 ) -> L {
-    if C >= 1 << N {
+    if const { C >= 1 << N } {
         return L::splat(0.0);
     }
     L::splat(1.0).flip(sign::<L, S, C>(h, k, lookup))
