@@ -359,9 +359,8 @@ pub(crate) fn fill_points<L: Lane, F: PointField<L, N, G>, const N: usize, const
     const { assert!(L::LANES <= MAX_LANES) };
     if const { L::LANES == 1 } {
         // No partial vector, and no buffers for one (the scalar lane, on thumbv7em: with
-        // them, the realigned frame took a register from the loop, and `fill4` executed
-        // 2168.0 instead of 2143.8 instructions per point, `python3 tools/count.py` in
-        // `examples/firmware`).
+        // them and the realigned frame they bring, `fill4` executed 2168.0 instead of
+        // 2143.8 instructions per point, `python3 tools/count.py` in `examples/firmware`).
         vectors(inputs, out, grads, field);
         return;
     }
