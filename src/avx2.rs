@@ -39,7 +39,7 @@ use core::arch::x86_64::{
     _mm256_loadu_si256, _mm256_mul_ps, _mm256_or_si256, _mm256_set1_epi32, _mm256_set1_ps,
     _mm256_sll_epi32, _mm256_srl_epi32, _mm256_storeu_ps, _mm256_storeu_si256, _mm256_sub_ps,
     _mm256_xor_ps, _mm256_add_epi16, _mm256_cmpgt_epi16, _mm256_packus_epi32, _mm256_mulhi_epu16, _mm256_mullo_epi16, _mm256_packs_epi32,
-    _mm256_set1_epi16, _mm256_setzero_si256, _mm256_shuffle_epi8, _mm256_slli_epi32, _mm256_srli_epi16, _mm256_sub_epi16,
+    _mm256_set1_epi16, _mm256_setzero_si256, _mm256_shuffle_epi8, _mm256_srli_epi16, _mm256_sub_epi16,
     _mm256_unpackhi_epi16, _mm256_unpacklo_epi16, _mm256_i32gather_epi32, _mm256_max_epi32, _mm256_min_epi32,
     _mm256_max_ps, _mm256_min_ps, _mm256_round_ps, _MM_FROUND_NO_EXC, _MM_FROUND_TO_NEAREST_INT,
 };
@@ -180,19 +180,21 @@ impl Lane for F8 {
             )
         })
     }
+    /// `b` as [`W16::sign_bits`] lays it out, the only domain of these lanes that reads
+    /// its signs by this: the hash (below 128) in the top byte of each lane, the other
+    /// bytes 0.
     #[inline(always)]
     fn hash_bit_to_sign(b: B8, bit: u32) -> B8 {
-        // The low byte moved to the top one (the shift is shared by a corner's axes),
-        // then a `vpshufb` lookup of its low four bits in a table of 0x80 where bit `bit`
-        // is set: the other bytes' indices are 0, whose entry is 0, and the low byte has
-        // bit 7 clear (which would give 0), so only bit 31 can be set, to bit `bit`.
+        // A `vpshufb` lookup of the top byte's low four bits in a table of 0x80 where bit
+        // `bit` is set: the other bytes' indices are 0, whose entry is 0, and the top byte
+        // has bit 7 clear (which would give 0), so only bit 31 can be set, to bit `bit`.
         let Some(t) = SIGN_TABLES.get(bit as usize) else {
-            return Self::bit_to_sign(b, bit);
+            return Self::bit_to_sign(b, bit + 24);
         };
         // SAFETY: see the module docs; `t` is 32 bytes, the width of the load.
         unsafe {
             let table = _mm256_loadu_si256(t.as_ptr().cast());
-            B8(_mm256_shuffle_epi8(table, _mm256_slli_epi32::<24>(b.0)))
+            B8(_mm256_shuffle_epi8(table, b.0))
         }
     }
     #[inline(always)]
@@ -293,8 +295,9 @@ impl HashLanes<Pair<F8>> for W16 {
     /// `v = i + o + h` in `-61..=121` as a 16-bit two's complement, whose `vpmullw` square
     /// is `v^2 <= 14641` exactly.
     const SIGNED_INDEX: bool = true;
-    /// The signs by `vpshufb` ([`F8::hash_bit_to_sign`]): `fill3` 30.4 -> 29.4 and
-    /// `fill4` 65.5 -> 63.0 instructions per sample (`cargo bench --bench instructions`);
+    /// The signs by `vpshufb` ([`F8::hash_bit_to_sign`], from [`sign_bits`](Self::sign_bits)):
+    /// `fill3` 30.4 -> 29.4 and `fill4` 65.5 -> 63.0 instructions per sample (`cargo bench
+    /// --bench instructions`; then from `bits` and a shift by 24);
     /// one vector's float hash keeps the shifts (there the four tables cost spills:
     /// `fill4_d` 173.6 -> 187.7).
     #[inline(always)]
@@ -395,7 +398,44 @@ impl HashLanes<Pair<F8>> for W16 {
             (B8(_mm256_unpacklo_epi16(self.0, zero)), B8(_mm256_unpackhi_epi16(self.0, zero)))
         }
     }
+    /// The lanes of [`bits`](HashLanes::bits), each hash (below 128, so its low byte)
+    /// moved to the lane's top byte and the other bytes 0, as [`F8::hash_bit_to_sign`]
+    /// reads it: one `vpshufb` per vector, where `bits` and the shift left by 24 the
+    /// lookup needs are two.
+    #[inline(always)]
+    fn sign_bits(self) -> (B8, B8) {
+        // SAFETY: see the module docs; each table is 32 bytes, the width of the load.
+        unsafe {
+            let [lo, hi] = &SIGN_BYTES;
+            (
+                B8(_mm256_shuffle_epi8(self.0, _mm256_loadu_si256(lo.as_ptr().cast()))),
+                B8(_mm256_shuffle_epi8(self.0, _mm256_loadu_si256(hi.as_ptr().cast()))),
+            )
+        }
+    }
 }
+
+/// The `vpshufb` controls of [`W16::sign_bits`], for the first vector's lanes and the
+/// second's: in each 128-bit half, byte 3 of dword `d` takes the low byte of 16-bit lane
+/// `d` (the first vector, `vpackssdw`'s order: [`W16`]) or `d + 4` (the second), and the
+/// other bytes take 0 (control bit 7 set).
+const SIGN_BYTES: [[u8; 32]; 2] = {
+    let mut t = [[0x80u8; 32]; 2];
+    let mut v = 0;
+    while v < 2 {
+        let mut half = 0;
+        while half < 2 {
+            let mut d = 0;
+            while d < 4 {
+                t[v][16 * half + 4 * d + 3] = (2 * (d + 4 * v)) as u8;
+                d += 1;
+            }
+            half += 1;
+        }
+        v += 1;
+    }
+    t
+};
 
 /// One hash step `P(i + o + h)` on 16 `u16` lanes of a 256-bit register: `v*v` by a 16-bit
 /// multiply, `mod 61` by [`MOD61_MUL`]'s multiply-high, a shift, a multiply and a
@@ -489,23 +529,26 @@ mod tests {
         std::eprintln!("no AVX2 on this CPU: {what} not tested");
     }
 
-    /// [`F8::hash_bit_to_sign`] against the shifts of `bit_to_sign`, inside the AVX2 entry:
-    /// every low byte below 128 under several patterns of the bits above it, bits 0 to 3.
+    /// [`F8::hash_bit_to_sign`] of [`W16::sign_bits`] against the shifts of `bit_to_sign` of
+    /// [`W16::bits`], inside the AVX2 entry: every hash below 128 in every lane of both
+    /// vectors, bits 0 to 3.
     struct Signs<'a>(&'a mut Vec<(u32, u32, u32, u32)>);
 
     impl Job<Avx2> for Signs<'_> {
         #[inline(always)]
         fn run(self) {
-            for high in [0u32, 0x4B00_0000, 0xFFFF_FF00, 0x0012_3400] {
-                for base in (0..128u32).step_by(8) {
-                    let v: [u32; 8] = core::array::from_fn(|k| high | (base + k as u32));
-                    let b = F8::load_bits(&v);
-                    for bit in 0..4 {
+            for base in 0..128u32 {
+                // Lane `k` holds `(base + 7k) % 128`, so every lane sees every value.
+                let v: [f32; 16] = core::array::from_fn(|k| ((base + 7 * k as u32) % 128) as f32);
+                let w = W16::index(Pair(F8::load(&v[..8]), F8::load(&v[8..])));
+                let (bits, signs) = (w.bits(), w.sign_bits());
+                for bit in 0..4 {
+                    for (half, (b, s)) in [(bits.0, signs.0), (bits.1, signs.1)].into_iter().enumerate() {
                         let (mut got, mut want) = ([0u32; 8], [0u32; 8]);
-                        F8::store_bits(F8::hash_bit_to_sign(b, bit), &mut got);
+                        F8::store_bits(F8::hash_bit_to_sign(s, bit), &mut got);
                         F8::store_bits(F8::bit_to_sign(b, bit), &mut want);
                         for k in 0..8 {
-                            self.0.push((v[k], bit, got[k], want[k]));
+                            self.0.push((v[8 * half + k] as u32, bit, got[k], want[k]));
                         }
                     }
                 }
@@ -636,9 +679,10 @@ mod tests {
         if Avx2::try_run(Signs(&mut got)).is_some() {
             return not_run("the AVX2 sign lookup");
         }
-        assert_eq!(got.len(), 4 * 128 * 4);
+        assert_eq!(got.len(), 128 * 4 * 16);
         for (v, bit, g, w) in got {
-            assert_eq!(g, w, "hash_bit_to_sign({v:#x}, {bit})");
+            assert_eq!(g, w, "hash_bit_to_sign of sign_bits({v}), bit {bit}");
+            assert_eq!(w, ((v >> bit) & 1) << 31, "bit_to_sign of bits({v}), bit {bit}");
         }
     }
 

@@ -955,14 +955,14 @@ fn refresh_with<L: Lane, S: kernel::Strategy, const N: usize>(
             }
             if joint && jv + 1 < block / lanes && v + lanes < cols {
                 let x = Pair(L::load(&ix[v..]), L::load(&ix[v + lanes..]));
-                let h = S::corners::<Pair<L>, 2>(&[x, Pair::splat(y as f32)], None);
+                let h = S::corners::<Pair<L>, 2>(&[x, Pair::splat(y as f32)], None, false);
                 let h0 = [h[0].0, h[1].0, h[2].0, h[3].0];
                 let h1 = [h[0].1, h[1].1, h[2].1, h[3].1];
                 slab_words::<L, S, N>(h0, j, v, [fx, f1x], words);
                 slab_words::<L, S, N>(h1, j, v + lanes, [fx, f1x], words);
                 jv += 2;
             } else {
-                let h = S::corners::<L, 2>(&[L::load(&ix[v..]), L::splat(y as f32)], None);
+                let h = S::corners::<L, 2>(&[L::load(&ix[v..]), L::splat(y as f32)], None, false);
                 slab_words::<L, S, N>([h[0], h[1], h[2], h[3]], j, v, [fx, f1x], words);
                 jv += 1;
             }

@@ -130,8 +130,14 @@ pub trait Strategy {
     /// offset `(c >> k) & 1` on axis `k`. `at`: where `i` are the kernel's indices (signed
     /// ones in `-33..=32`: [`axis_r`], [`shift`]), the coordinates they are of and the
     /// seed's offsets they are shifted by, for [`HashLanes::index_at`] and
-    /// [`HashLanes::first`]; `None` for other indices (a grid's).
-    fn corners<L: Lane, const N: usize>(i: &[L; N], at: At<'_, L, N>) -> [L::Bits; MAX_CORNERS];
+    /// [`HashLanes::first`]; `None` for other indices (a grid's). `lookup`: the signs are
+    /// read by [`Lane::hash_bit_to_sign`] ([`sign_lookup`]), so a one-hash strategy lays the
+    /// hashes out by [`HashLanes::sign_bits`], else by [`HashLanes::bits`].
+    fn corners<L: Lane, const N: usize>(
+        i: &[L; N],
+        at: At<'_, L, N>,
+        lookup: bool,
+    ) -> [L::Bits; MAX_CORNERS];
 
     /// Whether [`corners`](Self::corners) takes the indices before the Euclidean fix-up
     /// (in `-61..=60`, [`axis_r`]) instead of [`Axis::i`]: where the hash domain's steps
@@ -157,7 +163,11 @@ impl Strategy for Compute {
 
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
-    fn corners<L: Lane, const N: usize>(i: &[L; N], at: At<'_, L, N>) -> [L::Bits; MAX_CORNERS] {
+    fn corners<L: Lane, const N: usize>(
+        i: &[L; N],
+        at: At<'_, L, N>,
+        lookup: bool,
+    ) -> [L::Bits; MAX_CORNERS] {
         // Each corner's chain on its own, innermost (last axis) first; the corner is a
         // const parameter, so the code is straight-line and the chain prefixes that corners
         // share are computed once (common subexpressions of pure arithmetic). `first`: the
@@ -167,6 +177,7 @@ impl Strategy for Compute {
         fn chain<L: Lane, const N: usize, const C: usize>(
             i: &[L::Hash; N],
             first: bool,
+            lookup: bool,
         ) -> L::Bits {
             let mut h = L::Hash::zero();
             if const { C < 1 << N } {
@@ -181,7 +192,7 @@ impl Strategy for Compute {
                     h = L::Hash::step(i[k], ((C >> k) & 1) as u32, h);
                 }
             }
-            h.bits()
+            if lookup { h.sign_bits() } else { h.bits() }
         }
         // The indices in the lanes' hash domain (plain loop, as in `cell`).
         let mut ix = [L::Hash::zero(); N];
@@ -191,7 +202,7 @@ impl Strategy for Compute {
                 None => L::Hash::index(i[k]),
             };
         }
-        per_corner!(chain::<L, N>(&ix, at.is_some()))
+        per_corner!(chain::<L, N>(&ix, at.is_some(), lookup))
     }
 }
 
@@ -206,8 +217,13 @@ impl Strategy for Table {
 
     #[cfg_attr(not(debug_assertions), inline(always))]
     #[cfg_attr(debug_assertions, inline)]
-    fn corners<L: Lane, const N: usize>(i: &[L; N], at: At<'_, L, N>) -> [L::Bits; MAX_CORNERS] {
-        let _ = at;
+    fn corners<L: Lane, const N: usize>(
+        i: &[L; N],
+        at: At<'_, L, N>,
+        lookup: bool,
+    ) -> [L::Bits; MAX_CORNERS] {
+        // (`lookup` is never set: the packed entries are not one hash per corner.)
+        let _ = (at, lookup);
         let row0 = i[0] * L::splat(PERIOD as f32);
         let mut out = [L::splat(0.0).to_bits(); MAX_CORNERS];
         if N == 1 {
@@ -361,7 +377,10 @@ fn cell<L: Lane, S: Strategy, const N: usize>(
             idx[k] = shift::<L, S>(idx[k], off[k]);
         }
     }
-    (ax, S::corners::<L, N>(&idx, Some((&p, off))))
+    (
+        ax,
+        S::corners::<L, N>(&idx, Some((&p, off)), sign_lookup::<L, S, N>()),
+    )
 }
 
 /// Modified noise of dimension `N` at the point `p`, lane by lane, with the lattice

@@ -66,10 +66,11 @@ pub trait Lane:
     fn flip(self, sign: Self::Bits) -> Self;
     /// Bit `bit` of `b`, moved to bit 31, all other bits clear.
     fn bit_to_sign(b: Self::Bits, bit: u32) -> Self::Bits;
-    /// [`bit_to_sign`](Self::bit_to_sign) for a hash's bits: `bit < 4` and the low byte
-    /// of every lane of `b` below 128 (the computed hash, `0..=60`, in the low bits), the
-    /// bits above it anything. The default is `bit_to_sign`; a lane type with a byte
-    /// lookup may read the bit by it.
+    /// [`bit_to_sign`](Self::bit_to_sign) for a hash's bits as its hash domain's
+    /// [`HashLanes::sign_bits`] lays them out (by default [`HashLanes::bits`]: the
+    /// computed hash, `0..=60`, in the low bits): `bit < 4`. The default is
+    /// `bit_to_sign`; a lane type with a byte lookup may read the bit by it, from the
+    /// layout its domains give (the AVX2 lanes: the hash in the top byte of each lane).
     #[inline(always)]
     fn hash_bit_to_sign(b: Self::Bits, bit: u32) -> Self::Bits {
         Self::bit_to_sign(b, bit)
@@ -240,6 +241,14 @@ pub trait HashLanes<L: Lane>: Copy {
     /// The hash as bits whose low six bits hold it (the kernel reads the gradient signs
     /// from bits 0 to 3).
     fn bits(self) -> L::Bits;
+    /// The hash laid out as [`Lane::hash_bit_to_sign`] takes it, for a kernel that reads
+    /// the signs by it ([`byte_signs`](Self::byte_signs)): [`bits`](Self::bits) by
+    /// default; a domain may place it where its lane type's byte lookup reads it in one
+    /// operation ([`W16`](crate::avx2) in the top byte of each lane).
+    #[inline(always)]
+    fn sign_bits(self) -> L::Bits {
+        self.bits()
+    }
 }
 
 /// 1/61 rounded to binary32.
@@ -442,6 +451,10 @@ impl<L: Lane> HashLanes<Pair<L>> for Pair<L::Hash> {
     #[inline(always)]
     fn bits(self) -> (L::Bits, L::Bits) {
         (self.0.bits(), self.1.bits())
+    }
+    #[inline(always)]
+    fn sign_bits(self) -> (L::Bits, L::Bits) {
+        (self.0.sign_bits(), self.1.sign_bits())
     }
 }
 
